@@ -49,6 +49,14 @@ void *rw_store_block(rw_store *st, size_t size)
     return p;
 }
 
+int rw_store_adopt_profile(rw_store *st, dyn_profile *p)
+{
+    if (grow((void ***)&st->profiles, &st->n_profiles, &st->cap_profiles))
+        return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
+    st->profiles[st->n_profiles++] = p;
+    return 0;
+}
+
 int rw_store_profile(rw_store *st, const rw_ynode *map, const char *key, dyn_profile_kind kind,
                      const dyn_profile **out)
 {

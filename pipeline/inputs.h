@@ -33,6 +33,8 @@ void rw_store_free(rw_store *st); /* frees the contents (st itself may be on the
 /* calloc'd block of n doubles owned by st (NULL on failure) */
 double *rw_store_doubles(rw_store *st, size_t n);
 void *rw_store_block(rw_store *st, size_t size); /* zeroed, owned by st */
+/* Hands p over to st (freed with it); on failure p is still the caller's. */
+int rw_store_adopt_profile(rw_store *st, dyn_profile *p);
 /* Loads a profile named by `key` in map (built-in name or path relative to the map's file);
  * stores it in st; DYN_EINPUT with the key's file:line if it cannot be read. */
 int rw_store_profile(rw_store *st, const rw_ynode *map, const char *key, dyn_profile_kind kind,

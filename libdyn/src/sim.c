@@ -333,6 +333,8 @@ static int creep_forces(const dyn_sim *S, double a, double b, double N, double m
     dyn_creep_input in = {a, b, N, G, S->look.nu, mu, xi, eta, phi, V};
     dyn_creep_options o = DYN_CREEP_OPTIONS_INIT;
     o.c11 = c11, o.c22 = c22, o.c23 = c23;
+    o.polach_kA = S->opt.polach_kA, o.polach_kS = S->opt.polach_kS;
+    o.polach_A = S->opt.polach_A, o.polach_B = S->opt.polach_B_s_per_mm;
     if (S->opt.creep == DYN_CREEP_IN_LOOP_FASTSIM) {
         o.nx = S->opt.fastsim_nx, o.ny = S->opt.fastsim_ny;
         return dyn_creep_fastsim.solve(&in, &o, cr, NULL, 0);
@@ -381,6 +383,8 @@ static int eval(dyn_sim *S, double t, const double *y, double *yd, sim_rec *R)
         F[b][1] += B->m * (g * sin(c) - V * V * k * cos(c));
         F[b][2] += B->m * (g * cos(c) + V * V * k * sin(c));
         F[b][5] -= B->I[2] * (V * V * dk);
+        /* carbody weight at its lateral CoG offset (same sign rule as the gear weight below) */
+        if (b == B_CAR) F[b][3] += B->m * g * veh->carbody_cog_y_mm;
     }
     /* suspension */
     for (int ic = 0; ic < S->nconn; ic++) {
@@ -941,7 +945,8 @@ int dyn_sim_create(dyn_sim **out, const dyn_vehicle *veh, const dyn_track *track
         W->z_ref = sdat.z_axle;
         /* static wheel loads */
         double Qws = (veh->carbody.mass_kg / 4 + veh->bogie.mass_kg / 2 + veh->wheelset.mass_kg + veh->gear_mass_kg) * gN;
-        double b0 = 750.0, dq = veh->gear_mass_kg * gN * veh->gear_offset_y_mm / (2 * b0);
+        double b0 = 750.0, dq = veh->gear_mass_kg * gN * veh->gear_offset_y_mm / (2 * b0) +
+                                veh->carbody.mass_kg / DYN_VEH_NWS * gN * veh->carbody_cog_y_mm / (2 * b0);
         W->Qstat[0] = 0.5 * Qws - dq, W->Qstat[1] = 0.5 * Qws + dq;
     }
     S->sum.table_build_s = now_s() - t0;

@@ -102,6 +102,10 @@ typedef struct {
     /* Extra non-suspended mass on each wheelset (e.g. a 400 kg reduction gear), lateral offset from the
      * wheelset centre (+ right): shifts the static wheel loads. */
     double gear_mass_kg, gear_offset_y_mm;
+    /* Lateral offset of the carbody centre of gravity from the vehicle centre line [mm, + right]
+     * (uneven loading, PHYSICS.md §12): the carbody weight acts at that offset, a constant roll moment
+     * that the suspension carries as a wheel-load shift (0: centred). */
+    double carbody_cog_y_mm;
     /* Geometry [mm] */
     double bogie_pivot_half_mm;  /* half distance between bogie centres (metro: 6300) */
     double half_wheelbase_mm;    /* half of the bogie wheelbase (metro: 1050) */

@@ -1,0 +1,556 @@
+/* railwear pipeline — sim-to-real gap diagnosis (gap_diagnose.h; method and its limits in docs/gap.md). */
+#include "gap_diagnose.h"
+
+#include "inputs.h"
+
+#include "dyn/error.h"
+
+#include <math.h>
+#include <omp.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/time.h>
+
+static double now_s(void)
+{
+    struct timeval tv;
+    gettimeofday(&tv, NULL);
+    return (double)tv.tv_sec + 1e-6 * (double)tv.tv_usec;
+}
+
+/* What every run is compared with. */
+typedef struct {
+    const char *case_path;
+    const rw_gap_result *r;
+    const unsigned char *use; /* per value: 0 unused, 1 training, 2 held-out */
+    const double *base;       /* baseline model values (fallback where a run has none) */
+} fit_ctx;
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static double median(double *v, size_t n)
+{
+    qsort(v, n, sizeof *v, cmp_double);
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/* Hampel filter: a value further than 6 scaled MADs (and 3 channel-scale floors) from the median of
+ * its 15 neighbours is a spike and becomes missing. Returns the number removed. */
+static size_t remove_spikes(double *v, size_t n, size_t stride, double floor)
+{
+    enum { HALF = 7 };
+    size_t removed = 0;
+    double win[2 * HALF + 1], dev[2 * HALF + 1];
+    unsigned char *spike = calloc(n ? n : 1, 1);
+    if (!spike) return 0;
+    for (size_t i = 0; i < n; i++) {
+        double x = v[i * stride];
+        if (isnan(x)) continue;
+        size_t k = 0;
+        size_t a = i > HALF ? i - HALF : 0, b = i + HALF < n ? i + HALF : n - 1;
+        for (size_t j = a; j <= b; j++)
+            if (!isnan(v[j * stride])) win[k++] = v[j * stride];
+        if (k < 5) continue;
+        double med = median(win, k);
+        for (size_t j = 0; j < k; j++) dev[j] = fabs(win[j] - med);
+        double mad = 1.4826 * median(dev, k);
+        if (fabs(x - med) > 6.0 * mad && fabs(x - med) > 3.0 * floor) spike[i] = 1;
+    }
+    for (size_t i = 0; i < n; i++)
+        if (spike[i]) v[i * stride] = NAN, removed++;
+    free(spike);
+    return removed;
+}
+
+static void model_matrix(const rw_gap_trace *t, const double *x, size_t n, size_t nch, const double *fallback,
+                         double *out)
+{
+    for (size_t j = 0; j < nch; j++) {
+        size_t hint = 0;
+        for (size_t i = 0; i < n; i++) {
+            double v = rw_gap_trace_at(t, j, x[i], &hint);
+            out[i * nch + j] = isnan(v) && fallback ? fallback[i * nch + j] : v;
+        }
+    }
+}
+
+/* Normalised residual sums of squares over training and held-out values. */
+static void residual_sse(const fit_ctx *f, const double *model, double *sse_train, double *sse_held, size_t *n_train,
+                         size_t *n_held)
+{
+    const rw_gap_result *r = f->r;
+    double st = 0, sh = 0;
+    size_t nt = 0, nh = 0;
+    for (size_t i = 0; i < r->n_rows; i++)
+        for (size_t j = 0; j < r->nch; j++) {
+            size_t k = i * r->nch + j;
+            if (!f->use[k]) continue;
+            double e = (r->meas[k] - model[k]) / r->scale[j];
+            if (f->use[k] == 1) st += e * e, nt++;
+            else sh += e * e, nh++;
+        }
+    *sse_train = st, *sse_held = sh;
+    if (n_train) *n_train = nt;
+    if (n_held) *n_held = nh;
+}
+
+/* One run of the case with effect e at unit parameters u, as model values at the rows. */
+static int run_unit(const fit_ctx *f, const rw_gap_effect *e, const double *u, double *model)
+{
+    rw_gap_on on = {e, {0}};
+    for (int p = 0; p < e->np; p++) on.v[p] = rw_gap_param_from_unit(&e->p[p], u[p]);
+    rw_gap_trace t;
+    int rc = rw_gap_simulate(f->case_path, &on, 1, f->r->ch, f->r->nch, &t);
+    if (rc) return rc;
+    model_matrix(&t, f->r->x, f->r->n_rows, f->r->nch, f->base, model);
+    rw_gap_trace_free(&t);
+    return 0;
+}
+
+/* Training residual vector (normalised) of a model, packed over the training values. */
+static size_t train_vector(const fit_ctx *f, const double *model, double *vec)
+{
+    const rw_gap_result *r = f->r;
+    size_t n = 0;
+    for (size_t i = 0; i < r->n_rows; i++)
+        for (size_t j = 0; j < r->nch; j++) {
+            size_t k = i * r->nch + j;
+            if (f->use[k] == 1) vec[n++] = (r->meas[k] - model[k]) / r->scale[j];
+        }
+    return n;
+}
+
+/* Bounded Levenberg-Marquardt in the unit parameter box, forward-difference Jacobian. On return
+ * best_model holds the model values at the solution. */
+static int fit_candidate(const fit_ctx *f, rw_gap_candidate *c, int max_iter, double *best_model)
+{
+    const rw_gap_effect *e = c->effect;
+    const rw_gap_result *r = f->r;
+    int np = e->np, rc = 0;
+    size_t nv = r->n_rows * r->nch;
+    double *model = malloc(nv * sizeof *model), *fv = NULL, *fp[RW_GAP_MAX_PARAMS] = {NULL};
+    size_t ntr = 0;
+    for (size_t k = 0; k < nv; k++) ntr += f->use[k] == 1;
+    fv = malloc((ntr ? ntr : 1) * sizeof *fv);
+    for (int p = 0; p < np; p++) fp[p] = malloc((ntr ? ntr : 1) * sizeof *fp[p]);
+    if (!model || !fv || (np > 0 && !fp[0]) || (np > 1 && !fp[1])) {
+        rc = DYN_ENOMEM;
+        goto done;
+    }
+    double u[RW_GAP_MAX_PARAMS], J[RW_GAP_MAX_PARAMS][RW_GAP_MAX_PARAMS] = {{0}};
+    for (int p = 0; p < np; p++) u[p] = rw_gap_param_to_unit(&e->p[p], e->p[p].probe);
+    if ((rc = run_unit(f, e, u, best_model))) goto done;
+    c->n_runs++;
+    train_vector(f, best_model, fv);
+    double cost = 0;
+    for (size_t k = 0; k < ntr; k++) cost += fv[k] * fv[k];
+    double lambda = 1e-2;
+    for (int it = 0; it < max_iter; it++) {
+        /* Jacobian columns */
+        for (int p = 0; p < np; p++) {
+            double h = u[p] + 0.04 <= 1.0 ? 0.04 : -0.04, up[RW_GAP_MAX_PARAMS];
+            memcpy(up, u, sizeof up);
+            up[p] += h;
+            if ((rc = run_unit(f, e, up, model))) goto done;
+            c->n_runs++;
+            train_vector(f, model, fp[p]);
+            for (size_t k = 0; k < ntr; k++) fp[p][k] = -(fp[p][k] - fv[k]) / h; /* d model / du, normalised */
+        }
+        double A[RW_GAP_MAX_PARAMS][RW_GAP_MAX_PARAMS] = {{0}}, g[RW_GAP_MAX_PARAMS] = {0};
+        for (int p = 0; p < np; p++) {
+            for (int q = 0; q < np; q++)
+                for (size_t k = 0; k < ntr; k++) A[p][q] += fp[p][k] * fp[q][k];
+            for (size_t k = 0; k < ntr; k++) g[p] += fp[p][k] * fv[k];
+        }
+        memcpy(J, A, sizeof A);
+        int accepted = 0;
+        double step = 0;
+        for (int tries = 0; tries < 4 && !accepted; tries++) {
+            double M[2][2] = {{0}}, d[2] = {0};
+            for (int p = 0; p < np; p++) {
+                for (int q = 0; q < np; q++) M[p][q] = A[p][q];
+                M[p][p] += lambda * A[p][p] + 1e-12;
+            }
+            if (np == 1) d[0] = g[0] / M[0][0];
+            else {
+                double det = M[0][0] * M[1][1] - M[0][1] * M[1][0];
+                if (fabs(det) < 1e-300) break;
+                d[0] = (M[1][1] * g[0] - M[0][1] * g[1]) / det;
+                d[1] = (M[0][0] * g[1] - M[1][0] * g[0]) / det;
+            }
+            double un[RW_GAP_MAX_PARAMS];
+            step = 0;
+            for (int p = 0; p < np; p++) {
+                un[p] = fmin(1.0, fmax(0.0, u[p] + d[p]));
+                step = fmax(step, fabs(un[p] - u[p]));
+            }
+            if (step < 1e-4) break;
+            if ((rc = run_unit(f, e, un, model))) goto done;
+            c->n_runs++;
+            double *tv = malloc((ntr ? ntr : 1) * sizeof *tv);
+            if (!tv) {
+                rc = DYN_ENOMEM;
+                goto done;
+            }
+            train_vector(f, model, tv);
+            double cn = 0;
+            for (size_t k = 0; k < ntr; k++) cn += tv[k] * tv[k];
+            if (cn < cost) {
+                accepted = 1;
+                double gain = (cost - cn) / cost;
+                memcpy(u, un, sizeof un);
+                memcpy(fv, tv, ntr * sizeof *fv);
+                memcpy(best_model, model, nv * sizeof *model);
+                cost = cn;
+                lambda /= 3;
+                free(tv);
+                if (gain < 1e-3) it = max_iter; /* converged */
+            } else {
+                lambda *= 5;
+                free(tv);
+            }
+        }
+        if (!accepted || step < 2e-3) break;
+    }
+    /* formal uncertainty from the last Jacobian: cov_u = s^2 (J'J)^-1 */
+    double s2 = ntr > (size_t)np ? cost / (double)(ntr - (size_t)np) : 0;
+    double inv[2] = {0, 0};
+    if (np == 1 && J[0][0] > 0) inv[0] = 1 / J[0][0];
+    else if (np == 2) {
+        double det = J[0][0] * J[1][1] - J[0][1] * J[1][0];
+        if (det > 0) inv[0] = J[1][1] / det, inv[1] = J[0][0] / det;
+    }
+    for (int p = 0; p < np; p++) {
+        c->v[p] = rw_gap_param_from_unit(&e->p[p], u[p]);
+        double du = sqrt(fmax(0.0, s2 * inv[p]));
+        double dvdu = (rw_gap_param_from_unit(&e->p[p], fmin(1.0, u[p] + 1e-3)) -
+                       rw_gap_param_from_unit(&e->p[p], fmax(0.0, u[p] - 1e-3))) /
+                      (fmin(1.0, u[p] + 1e-3) - fmax(0.0, u[p] - 1e-3));
+        c->sd[p] = du * fabs(dvdu);
+    }
+    c->fitted = 1;
+done:
+    free(model);
+    free(fv);
+    for (int p = 0; p < np; p++) free(fp[p]);
+    return rc;
+}
+
+/* ---------------------------------------------------------------- where */
+static const char *zone_label(const dyn_track_point *tp, char *buf, size_t n)
+{
+    switch (tp->zone) {
+    case DYN_ZONE_TANGENT: return "tangent";
+    case DYN_ZONE_TRANSITION_IN: return "transition_in";
+    case DYN_ZONE_TRANSITION_OUT: return "transition_out";
+    default: break;
+    }
+    double R = tp->curvature != 0 ? fabs(1.0 / tp->curvature) : INFINITY;
+    snprintf(buf, n, "curve %s", R < 300 ? "R<300" : R < 600 ? "R300-600" : R < 1500 ? "R600-1500" : "R>1500");
+    return buf;
+}
+
+static int where_decompose(rw_gap_result *r, const char *case_path, const double *ws_off)
+{
+    rw_case *c = NULL;
+    int rc = rw_case_load(&c, case_path);
+    dyn_track_model *tm = NULL;
+    if (!rc) rc = dyn_track_model_create(&tm, &c->track);
+    if (rc) {
+        rw_case_free(c);
+        return rc;
+    }
+    size_t cap = 64, ng = 0;
+    rw_gap_where *g = calloc(cap, sizeof *g);
+    double *sum = calloc(cap, sizeof *sum), *sum2 = calloc(cap, sizeof *sum2), *sumu = calloc(cap, sizeof *sumu);
+    double total = 0;
+    if (!g || !sum || !sum2 || !sumu) rc = DYN_ENOMEM;
+    for (size_t i = 0; i < r->n_rows && !rc; i++)
+        for (size_t j = 0; j < r->nch && !rc; j++) {
+            size_t k = i * r->nch + j;
+            double m = r->meas[k], b = r->base[k];
+            if (isnan(m) || isnan(b)) continue;
+            const rw_channel *ch = &r->ch[j];
+            dyn_track_point tp;
+            char zb[32];
+            if (dyn_track_model_at(tm, r->x[i] + ws_off[ch->ws], &tp)) continue;
+            const char *zone = zone_label(&tp, zb, sizeof zb), *type = rw_channel_type_name(ch->type);
+            size_t q = 0;
+            while (q < ng && !(g[q].wheelset == ch->ws && !strcmp(g[q].zone, zone) && !strcmp(g[q].channel, type))) q++;
+            if (q == ng) {
+                if (ng == cap) {
+                    cap *= 2;
+                    void *a = realloc(g, cap * sizeof *g), *b1 = realloc(sum, cap * sizeof *sum);
+                    if (a) g = a;
+                    if (b1) sum = b1;
+                    void *b2 = realloc(sum2, cap * sizeof *sum2), *b3 = realloc(sumu, cap * sizeof *sumu);
+                    if (b2) sum2 = b2;
+                    if (b3) sumu = b3;
+                    if (!a || !b1 || !b2 || !b3) {
+                        rc = DYN_ENOMEM;
+                        break;
+                    }
+                }
+                memset(&g[ng], 0, sizeof g[ng]);
+                snprintf(g[ng].channel, sizeof g[ng].channel, "%s", type);
+                snprintf(g[ng].zone, sizeof g[ng].zone, "%s", zone);
+                g[ng].wheelset = ch->ws;
+                sum[ng] = sum2[ng] = sumu[ng] = 0;
+                ng++;
+            }
+            double e = (m - b) / r->scale[j];
+            sum[q] += e, sum2[q] += e * e, sumu[q] += (m - b) * (m - b);
+            g[q].n++;
+            total += e * e;
+        }
+    for (size_t q = 0; q < ng && !rc; q++) {
+        g[q].share = total > 0 ? sum2[q] / total : 0;
+        g[q].bias_share = sum2[q] > 0 ? sum[q] * sum[q] / (double)g[q].n / sum2[q] : 0;
+        g[q].rms = sqrt(sumu[q] / (double)g[q].n);
+    }
+    /* largest share first (insertion sort: tens of groups) */
+    for (size_t a = 1; a < ng; a++)
+        for (size_t b = a; b > 0 && g[b].share > g[b - 1].share; b--) {
+            rw_gap_where t = g[b];
+            g[b] = g[b - 1], g[b - 1] = t;
+        }
+    free(sum), free(sum2), free(sumu);
+    dyn_track_model_free(tm);
+    rw_case_free(c);
+    if (rc) {
+        free(g);
+        return rc;
+    }
+    r->where = g, r->n_where = ng;
+    return 0;
+}
+
+/* ---------------------------------------------------------------- the diagnosis */
+void rw_gap_result_free(rw_gap_result *r)
+{
+    if (!r) return;
+    free(r->ch), free(r->scale), free(r->where), free(r->x);
+    free(r->meas), free(r->base), free(r->corr), free(r->heldout);
+    free(r);
+}
+
+/* Lag (model position = measured + lag) minimising the scaled squared difference to the baseline. */
+static double estimate_lag(const rw_gap_result *r, const double *s_meas, const rw_gap_trace *bt, double max_lag)
+{
+    double best = 0, best_cost = INFINITY, step = 0.1;
+    int nstep = (int)floor(max_lag / step + 0.5);
+    double costs[2 * 1000 + 1];
+    if (nstep > 1000) nstep = 1000;
+    for (int l = -nstep; l <= nstep; l++) {
+        double lag = l * step, cost = 0;
+        size_t n = 0;
+        for (size_t j = 0; j < r->nch; j++) {
+            size_t hint = 0;
+            for (size_t i = 0; i < r->n_rows; i++) {
+                double m = r->meas[i * r->nch + j];
+                if (isnan(m)) continue;
+                double b = rw_gap_trace_at(bt, j, s_meas[i] + lag, &hint);
+                if (isnan(b)) continue;
+                double e = (m - b) / r->scale[j];
+                cost += e * e, n++;
+            }
+        }
+        cost = n ? cost / (double)n : INFINITY;
+        costs[l + nstep] = cost;
+        if (cost < best_cost) best_cost = cost, best = lag;
+    }
+    /* parabolic refinement around the grid minimum */
+    int i = (int)floor(best / step + 0.5) + nstep;
+    if (i > 0 && i < 2 * nstep) {
+        double c0 = costs[i - 1], c1 = costs[i], c2 = costs[i + 1], den = c0 - 2 * c1 + c2;
+        if (den > 0) best += 0.5 * step * (c0 - c2) / den;
+    }
+    return best;
+}
+
+int rw_gap_diagnose(const char *case_path, const rw_measured *m, const char *mpath, const rw_gap_opts *opts,
+                    rw_gap_result **out)
+{
+    *out = NULL;
+    double t0 = now_s();
+    if (strcmp(m->axis, "s_m"))
+        return dyn_error_set(DYN_EINPUT, mpath, 0,
+                             "axis %s: only channel files along the track (s_m) are diagnosed; wear-outcome files "
+                             "(distance_km) are not supported yet",
+                             m->axis);
+    rw_gap_result *r = calloc(1, sizeof *r);
+    if (!r) return DYN_ENOMEM;
+    r->nch = m->n_cols, r->n_rows = m->n_rows;
+    size_t nv = r->n_rows * r->nch;
+    r->ch = calloc(r->nch, sizeof *r->ch);
+    r->scale = calloc(r->nch, sizeof *r->scale);
+    r->x = calloc(r->n_rows, sizeof *r->x);
+    r->meas = malloc(nv * sizeof *r->meas);
+    r->base = malloc(nv * sizeof *r->base);
+    r->corr = malloc(nv * sizeof *r->corr);
+    r->heldout = calloc(r->n_rows, sizeof *r->heldout);
+    unsigned char *use = calloc(nv ? nv : 1, 1);
+    int rc = 0;
+    rw_gap_trace bt = {0};
+    if (!r->ch || !r->scale || !r->x || !r->meas || !r->base || !r->corr || !r->heldout || !use) {
+        rc = DYN_ENOMEM;
+        goto fail;
+    }
+    for (size_t j = 0; j < r->nch; j++)
+        if (rw_channel_parse(m->col[j], &r->ch[j])) {
+            rc = dyn_error_set(DYN_EINPUT, mpath, 0,
+                               "column %zu: unknown channel '%s' (expected wsK[L|R]_Y_N, _Q_N, wsK_sumY_N, wsK_y_mm, "
+                               "wsK_aoa_mrad, wsK_gauge_dyn_mm, wsKL_rail_roll_mrad, wsKL_rail_dy_mm; K = 0..3)",
+                               j + 2, m->col[j]);
+            goto fail;
+        }
+    memcpy(r->meas, m->v, nv * sizeof *r->meas);
+    for (size_t k = 0; k < nv; k++) r->n_missing += isnan(r->meas[k]);
+    /* spikes out; scale per channel = spread of the measured values (floored) */
+    for (size_t j = 0; j < r->nch; j++) {
+        double fl = rw_channel_scale_floor(r->ch[j].type);
+        r->n_outliers += remove_spikes(r->meas + j, r->n_rows, r->nch, fl);
+        double s = 0, s2 = 0;
+        size_t n = 0;
+        for (size_t i = 0; i < r->n_rows; i++) {
+            double v = r->meas[i * r->nch + j];
+            if (!isnan(v)) s += v, s2 += v * v, n++;
+        }
+        double dn = (double)n, var = n > 1 ? (s2 - s * s / dn) / (dn - 1) : 0;
+        r->scale[j] = fmax(sqrt(fmax(var, 0)), fl);
+    }
+    /* baseline and alignment */
+    if ((rc = rw_gap_simulate(case_path, NULL, 0, r->ch, r->nch, &bt))) goto fail;
+    r->n_runs++;
+    r->lag_m = estimate_lag(r, m->x, &bt, opts->max_lag_m);
+    for (size_t i = 0; i < r->n_rows; i++) r->x[i] = m->x[i] + r->lag_m;
+    model_matrix(&bt, r->x, r->n_rows, r->nch, NULL, r->base);
+    double x0 = r->x[0];
+    for (size_t i = 0; i < r->n_rows; i++) {
+        r->heldout[i] = ((long)floor((r->x[i] - x0) / opts->block_m)) % 2 == 1;
+        for (size_t j = 0; j < r->nch; j++) {
+            size_t k = i * r->nch + j;
+            if (isnan(r->meas[k])) continue;
+            if (isnan(r->base[k])) {
+                r->n_outside++;
+                continue;
+            }
+            use[k] = r->heldout[i] ? 2 : 1;
+            r->n_values++;
+        }
+    }
+    if (r->n_values < 20) {
+        rc = dyn_error_set(DYN_EINPUT, mpath, 0,
+                           "only %zu measured values lie on the simulated stretch of %s (check the case and the s_m axis)",
+                           r->n_values, case_path);
+        goto fail;
+    }
+    if ((rc = where_decompose(r, case_path, bt.ws_offset_m))) goto fail;
+
+    /* which: signatures of every effect at its probe */
+    fit_ctx f = {case_path, r, use, r->base};
+    double sse_t0, sse_h0;
+    size_t nt0, nh0;
+    residual_sse(&f, r->base, &sse_t0, &sse_h0, &nt0, &nh0);
+    r->n_cand = rw_gap_n_effects < 16 ? rw_gap_n_effects : 16;
+    int nthreads = opts->threads > 0 ? opts->threads : omp_get_max_threads();
+    int err = 0;
+    char errmsg[512] = "";
+#pragma omp parallel for schedule(dynamic) num_threads(nthreads)
+    for (size_t e = 0; e < r->n_cand; e++) {
+        rw_gap_candidate *c = &r->cand[e];
+        memset(c, 0, sizeof *c);
+        c->effect = &rw_gap_effects[e];
+        double *model = malloc(nv * sizeof *model);
+        double u[RW_GAP_MAX_PARAMS];
+        for (int p = 0; p < c->effect->np; p++) u[p] = rw_gap_param_to_unit(&c->effect->p[p], c->effect->p[p].probe);
+        int rce = model ? run_unit(&f, c->effect, u, model) : DYN_ENOMEM;
+        c->n_runs++;
+        if (rce) {
+            c->failed = 1;
+            snprintf(c->message, sizeof c->message, "%s", dyn_error_message());
+            if (rce == DYN_ENOMEM) {
+#pragma omp critical
+                err = rce;
+            }
+        } else {
+            /* share of the training residual explained by a multiple of (model - base) */
+            double jr = 0, jj = 0;
+            for (size_t k = 0; k < nv; k++) {
+                if (use[k] != 1) continue;
+                size_t j = k % r->nch;
+                double d = (model[k] - r->base[k]) / r->scale[j], res = (r->meas[k] - r->base[k]) / r->scale[j];
+                jr += d * res, jj += d * d;
+            }
+            c->signature = jj > 0 && sse_t0 > 0 ? jr * jr / (jj * sse_t0) : 0;
+        }
+        free(model);
+    }
+    if (err) {
+        rc = dyn_error_set(err, NULL, 0, "%s", errmsg[0] ? errmsg : "out of memory");
+        goto fail;
+    }
+    /* order by signature, fit the leading ones */
+    for (size_t a = 1; a < r->n_cand; a++)
+        for (size_t b = a; b > 0 && r->cand[b].signature > r->cand[b - 1].signature; b--) {
+            rw_gap_candidate t = r->cand[b];
+            r->cand[b] = r->cand[b - 1], r->cand[b - 1] = t;
+        }
+    size_t nfit = (size_t)opts->n_fit < r->n_cand ? (size_t)opts->n_fit : r->n_cand;
+    double *fitted = malloc((nfit ? nfit : 1) * nv * sizeof *fitted);
+    if (!fitted) {
+        rc = DYN_ENOMEM;
+        goto fail;
+    }
+#pragma omp parallel for schedule(dynamic) num_threads(nthreads)
+    for (size_t e = 0; e < nfit; e++) {
+        rw_gap_candidate *c = &r->cand[e];
+        if (c->failed) continue;
+        int rce = fit_candidate(&f, c, opts->max_iter, fitted + e * nv);
+        if (rce) {
+            c->failed = 1, c->fitted = 0;
+            snprintf(c->message, sizeof c->message, "%s", dyn_error_message());
+            continue;
+        }
+        double st, sh;
+        residual_sse(&f, fitted + e * nv, &st, &sh, NULL, NULL);
+        c->train_rms_before = sqrt(sse_t0 / (double)nt0), c->train_rms_after = sqrt(st / (double)nt0);
+        c->heldout_rms_before = nh0 ? sqrt(sse_h0 / (double)nh0) : 0, c->heldout_rms_after = nh0 ? sqrt(sh / (double)nh0) : 0;
+        c->shrink = c->heldout_rms_before > 0 ? 1 - c->heldout_rms_after / c->heldout_rms_before : 0;
+        c->score = c->shrink - opts->param_penalty * c->effect->np;
+    }
+    /* rank the fitted ones by penalised held-out shrink; the others follow by signature */
+    size_t order[16];
+    for (size_t e = 0; e < r->n_cand; e++) order[e] = e;
+    for (size_t a = 1; a < nfit; a++)
+        for (size_t b = a; b > 0; b--) {
+            const rw_gap_candidate *x = &r->cand[order[b]], *y = &r->cand[order[b - 1]];
+            double sx = x->fitted ? x->score : -INFINITY, sy = y->fitted ? y->score : -INFINITY;
+            if (sx <= sy) break;
+            size_t t = order[b];
+            order[b] = order[b - 1], order[b - 1] = t;
+        }
+    rw_gap_candidate ranked[16];
+    for (size_t e = 0; e < r->n_cand; e++) ranked[e] = r->cand[order[e]];
+    if (nfit && ranked[0].fitted) memcpy(r->corr, fitted + order[0] * nv, nv * sizeof *r->corr);
+    else memcpy(r->corr, r->base, nv * sizeof *r->corr);
+    memcpy(r->cand, ranked, sizeof ranked);
+    free(fitted);
+    r->significant = r->cand[0].fitted && r->cand[0].score >= opts->min_shrink;
+    for (size_t e = 0; e < r->n_cand; e++) r->n_runs += r->cand[e].n_runs;
+    r->wall_s = now_s() - t0;
+    rw_gap_trace_free(&bt);
+    free(use);
+    *out = r;
+    return 0;
+fail:
+    rw_gap_trace_free(&bt);
+    free(use);
+    rw_gap_result_free(r);
+    return rc;
+}

@@ -1,0 +1,89 @@
+/* railwear pipeline — a dynamics run of a case with candidate effects, as channel traces (gap_model.h). */
+#include "gap_model.h"
+
+#include "dyn/error.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct {
+    const rw_channel *ch;
+    size_t nch, cap;
+    rw_gap_trace *t;
+    const dyn_sim *sim;
+    int flex;
+    int rc;
+} collect_ctx;
+
+static int on_output(const dyn_sim_sample *smp, const dyn_sim_patch *p, size_t np, void *user)
+{
+    (void)p, (void)np;
+    collect_ctx *c = user;
+    rw_gap_trace *t = c->t;
+    if (t->n == c->cap) {
+        size_t nc = c->cap ? 2 * c->cap : 2048;
+        double *s = realloc(t->s, nc * sizeof *s);
+        if (s) t->s = s;
+        double *v = s ? realloc(t->v, nc * c->nch * sizeof *v) : NULL;
+        if (!v) {
+            c->rc = DYN_ENOMEM;
+            return 1;
+        }
+        t->v = v;
+        c->cap = nc;
+    }
+    if (t->n == 0)
+        for (int k = 0; k < DYN_VEH_NWS; k++) t->ws_offset_m[k] = smp->ws_s_m[k] - smp->s_m;
+    t->s[t->n] = smp->s_m;
+    for (size_t j = 0; j < c->nch; j++)
+        t->v[t->n * c->nch + j] = rw_channel_value(&c->ch[j], smp, dyn_sim_track(c->sim), c->flex);
+    t->n++;
+    return 0;
+}
+
+int rw_gap_simulate(const char *case_path, const rw_gap_on *on, size_t n_on, const rw_channel *ch, size_t nch,
+                    rw_gap_trace *out)
+{
+    memset(out, 0, sizeof *out);
+    out->nch = nch;
+    rw_case *c = NULL;
+    int rc = rw_case_load(&c, case_path);
+    if (rc) return rc;
+    for (size_t i = 0; i < n_on && !rc; i++) {
+        rc = on[i].effect->apply(c, on[i].v);
+        if (rc && rc != DYN_ENOMEM && !strstr(dyn_error_message(), "effect"))
+            rc = dyn_error_set(rc, case_path, 0, "effect %s: %s", on[i].effect->name, dyn_error_message());
+    }
+    dyn_sim *sim = NULL;
+    c->options.record_samples = 0; /* the callback keeps what it needs */
+    c->options.record_patches = 0;
+    if (!rc) rc = dyn_sim_create(&sim, &c->vehicle, &c->track, &c->options);
+    collect_ctx cc = {ch, nch, 0, out, sim, c->track.flex.enabled, 0};
+    if (!rc) rc = dyn_sim_run(sim, on_output, &cc);
+    if (!rc) rc = cc.rc;
+    dyn_sim_free(sim);
+    rw_case_free(c);
+    if (rc) rw_gap_trace_free(out);
+    return rc;
+}
+
+void rw_gap_trace_free(rw_gap_trace *t)
+{
+    free(t->s);
+    free(t->v);
+    t->s = t->v = NULL;
+    t->n = 0;
+}
+
+double rw_gap_trace_at(const rw_gap_trace *t, size_t j, double s, size_t *hint)
+{
+    if (t->n < 2 || !(s >= t->s[0]) || !(s <= t->s[t->n - 1])) return NAN;
+    size_t i = hint && *hint < t->n - 1 ? *hint : 0;
+    if (t->s[i] > s) i = 0;
+    while (i + 2 < t->n && t->s[i + 1] < s) i++;
+    if (hint) *hint = i;
+    double s0 = t->s[i], s1 = t->s[i + 1];
+    double w = s1 > s0 ? (s - s0) / (s1 - s0) : 0.0;
+    return (1 - w) * t->v[i * t->nch + j] + w * t->v[(i + 1) * t->nch + j];
+}
