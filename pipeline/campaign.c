@@ -271,15 +271,9 @@ static int history_row(const rw_mission *m, const profiles_t *pr, int step, doub
 
 static int write_history(const char *path, const char *header, const rw_checkpoint *ck)
 {
-    size_t cap = strlen(header) + 2;
-    for (size_t i = 0; i < ck->n_rows; i++) cap += strlen(ck->rows[i]) + 1;
-    char *s = malloc(cap), *p = s;
-    if (!s) return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
-    p += sprintf(p, "%s\n", header);
-    for (size_t i = 0; i < ck->n_rows; i++) p += sprintf(p, "%s\n", ck->rows[i]);
-    int rc = rw_atomic_write(path, s, (size_t)(p - s));
-    free(s);
-    return rc;
+    /* rows are checked when measured (history_row) and when read from a checkpoint; the writer checks
+     * them again and writes nothing if any field is "nan"/"inf" */
+    return rw_csv_write_rows(path, header, (const char *const *)ck->rows, ck->n_rows);
 }
 
 static int write_step_profiles(const char *dir, int step, const profiles_t *pr, const rw_mission *m)
@@ -346,19 +340,7 @@ static int write_summary(const char *path, const rw_mission *m, const rw_campaig
     rw_json_key(j, "mission_crc32"), rw_json_str(j, crc);
     rw_json_end_object(j);
     rw_json_end_object(j);
-    rc = rw_json_error(j);
-    size_t len = 0;
-    const char *text = rw_json_text(j, &len);
-    if (rc == 0) {
-        char *withnl = malloc(len + 1);
-        if (!withnl) rc = dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
-        else {
-            memcpy(withnl, text, len);
-            withnl[len] = '\n';
-            rc = rw_atomic_write(path, withnl, len + 1);
-            free(withnl);
-        }
-    }
+    rc = rw_json_write_file(j, path, 1); /* a refused NaN is named with the file, nothing written */
     rw_json_free(j);
     return rc;
 }

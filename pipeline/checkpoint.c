@@ -5,6 +5,7 @@
 #include "output_files.h"
 
 #include <errno.h>
+#include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -65,8 +66,51 @@ static void put_profile(buf_t *b, const dyn_profile *p)
     for (size_t i = 0; i < dyn_profile_size(p); i++) put(b, "%.17g %.17g\n", y[i], z[i]);
 }
 
+/* A "nan" in the checkpoint would be read back by sscanf and carried into every later step: refuse
+ * before anything is written (the previous checkpoint stays in place). */
+static int check_profile_finite(const char *path, const dyn_profile *p, const char *what)
+{
+    if (!p) return dyn_error_set(DYN_EINVAL, path, 0, "checkpoint: %s profile missing", what);
+    const double *y = dyn_profile_y(p), *z = dyn_profile_z(p);
+    for (size_t i = 0; i < dyn_profile_size(p); i++)
+        if (!isfinite(y[i]) || !isfinite(z[i]))
+            return dyn_error_set(DYN_ENUMERIC, path, 0, "refusing to write a non-finite value (y %g, z %g) in the "
+                                 "%s profile, point %zu: checkpoint not written", y[i], z[i], what, i + 1);
+    return 0;
+}
+
+static int check_finite(const char *path, const rw_checkpoint *c)
+{
+    if (!isfinite(c->distance_km))
+        return dyn_error_set(DYN_ENUMERIC, path, 0, "refusing to write a non-finite value (%g) for key "
+                             "'distance_km': checkpoint not written", c->distance_km);
+    if (!isfinite(c->interval_km))
+        return dyn_error_set(DYN_ENUMERIC, path, 0, "refusing to write a non-finite value (%g) for key "
+                             "'interval': checkpoint not written", c->interval_km);
+    for (int k = 0; k < DYN_VEH_NWS; k++)
+        for (int s = 0; s < 2; s++) {
+            char what[32];
+            snprintf(what, sizeof what, "wheel %d %d", k, s);
+            int rc = check_profile_finite(path, c->wheel[k][s], what);
+            if (rc) return rc;
+        }
+    for (size_t i = 0; i < c->n_rails; i++) {
+        char what[32];
+        snprintf(what, sizeof what, "rail %zu", i);
+        int rc = check_profile_finite(path, c->rail[i], what);
+        if (rc) return rc;
+    }
+    for (size_t i = 0; i < c->n_rows; i++)
+        if (rw_csv_nonfinite_field(c->rows[i]))
+            return dyn_error_set(DYN_ENUMERIC, path, 0, "refusing to write a non-finite value in history row %zu "
+                                 "('%.80s'): checkpoint not written", i + 1, c->rows[i]);
+    return 0;
+}
+
 int rw_checkpoint_write(const char *path, const rw_checkpoint *c)
 {
+    int frc = check_finite(path, c);
+    if (frc) return frc;
     buf_t b = {0};
     put(&b, "%s\nmission_crc %08x\nstep %d\ndistance_km %.17g\n", MAGIC, (unsigned)c->mission_crc, c->step,
         c->distance_km);
@@ -107,6 +151,11 @@ static int next_line(const char *text, size_t len, size_t *pos, const char **lin
 static int read_points(const char *path, const char *text, size_t len, size_t *pos, int *lineno, size_t n,
                        dyn_profile_kind kind, dyn_profile **out)
 {
+    /* each point line has at least 4 bytes ("0 0\n"): a larger count is damage, and allocating it
+     * could ask for terabytes (found by fuzz_checkpoint) */
+    if (n > (*pos <= len ? (len - *pos) / 4 + 1 : 0))
+        return dyn_error_set(DYN_EINPUT, path, *lineno, "damaged checkpoint: %zu points announced, the file is "
+                             "too short for them", n);
     double *y = malloc((n ? n : 1) * sizeof *y), *z = malloc((n ? n : 1) * sizeof *z);
     if (!y || !z) {
         free(y), free(z);
@@ -123,8 +172,9 @@ static int read_points(const char *path, const char *text, size_t len, size_t *p
             break;
         }
         memcpy(tmp, l, ll), tmp[ll] = '\0';
-        if (sscanf(tmp, "%lf %lf", &y[i], &z[i]) != 2)
-            rc = dyn_error_set(DYN_EINPUT, path, *lineno, "damaged checkpoint: expected a point 'y z'");
+        if (sscanf(tmp, "%lf %lf", &y[i], &z[i]) != 2 || !isfinite(y[i]) || !isfinite(z[i]))
+            rc = dyn_error_set(DYN_EINPUT, path, *lineno, "damaged checkpoint: expected a point 'y z' of finite "
+                               "numbers");
     }
     if (rc == 0) rc = dyn_profile_create(out, kind, y, z, n, path);
     free(y), free(z);
@@ -157,7 +207,7 @@ int rw_checkpoint_read(const char *path, rw_checkpoint *c)
     unsigned long want = 0;
     char last[64] = "";
     if (end - start < sizeof last) memcpy(last, text + start, end - start), last[end - start] = '\0';
-    if (strncmp(text, MAGIC "\n", strlen(MAGIC) + 1))
+    if (len < strlen(MAGIC) + 1 || strncmp(text, MAGIC "\n", strlen(MAGIC) + 1))
         rc = dyn_error_set(DYN_EINPUT, path, 1, "not a railwear checkpoint (expected '%s')", MAGIC);
     else if (sscanf(last, "crc32 %lx", &want) != 1)
         rc = dyn_error_set(DYN_EINPUT, path, 0, "damaged checkpoint: the closing checksum line is missing "
@@ -182,10 +232,17 @@ int rw_checkpoint_read(const char *path, rw_checkpoint *c)
         size_t n, idx;
         char p1[8], p2[16];
         if (lineno == 1) continue;
+        /* sscanf takes "nan", "inf" and negative counts: such values are damage, not a state to resume */
         if (sscanf(line, "mission_crc %x", &crc) == 1) c->mission_crc = crc;
-        else if (sscanf(line, "step %d", &c->step) == 1) {}
-        else if (sscanf(line, "distance_km %lf", &c->distance_km) == 1) {}
-        else if (sscanf(line, "interval %d %lf %7s %15s", &c->interval_found, &c->interval_km, p1, p2) == 4) {
+        else if (sscanf(line, "step %d", &c->step) == 1) {
+            if (c->step < 0) rc = dyn_error_set(DYN_EINPUT, path, lineno, "damaged checkpoint: negative step");
+        } else if (sscanf(line, "distance_km %lf", &c->distance_km) == 1) {
+            if (!isfinite(c->distance_km) || c->distance_km < 0)
+                rc = dyn_error_set(DYN_EINPUT, path, lineno, "damaged checkpoint: distance_km must be a finite "
+                                   "number >= 0");
+        } else if (sscanf(line, "interval %d %lf %7s %15s", &c->interval_found, &c->interval_km, p1, p2) == 4) {
+            if (!isfinite(c->interval_km) || (c->interval_found != 0 && c->interval_found != 1))
+                rc = dyn_error_set(DYN_EINPUT, path, lineno, "damaged checkpoint: bad interval line");
             snprintf(c->limiting_param, sizeof c->limiting_param, "%s", strcmp(p1, "-") ? p1 : "");
             snprintf(c->limiting_wheel, sizeof c->limiting_wheel, "%s", strcmp(p2, "-") ? p2 : "");
         } else if (sscanf(line, "profile wheel %d %d %zu", &k, &s, &n) == 3 && k >= 0 && k < DYN_VEH_NWS && s >= 0 &&
@@ -194,9 +251,11 @@ int rw_checkpoint_read(const char *path, rw_checkpoint *c)
         else if (sscanf(line, "profile rail %zu %zu", &idx, &n) == 2 && idx == c->n_rails && idx < RW_CKPT_MAX_RAILS) {
             rc = read_points(path, text, start, &pos, &lineno, n, DYN_PROFILE_RAIL, &c->rail[idx]);
             if (rc == 0) c->n_rails++;
-        } else if (!strncmp(line, "row ", 4))
-            rc = rw_checkpoint_add_row(c, line + 4);
-        else
+        } else if (!strncmp(line, "row ", 4)) {
+            if (rw_csv_nonfinite_field(line + 4))
+                rc = dyn_error_set(DYN_EINPUT, path, lineno, "damaged checkpoint: non-finite number in a history row");
+            else rc = rw_checkpoint_add_row(c, line + 4);
+        }        else
             rc = dyn_error_set(DYN_EINPUT, path, lineno, "damaged checkpoint: unexpected line");
     }
     for (int k = 0; rc == 0 && k < DYN_VEH_NWS; k++)

@@ -24,8 +24,38 @@ static const char header[] =
     "y_wheel_mm,z_wheel_mm,y_rail_mm,z_rail_mm,rolling_radius_mm,contact_angle_rad,curv_wheel_per_mm,"
     "curv_rail_per_mm,A_per_mm,B_per_mm\n";
 
+/* The numbers of one CSV row in header order (side, point and primary are not doubles: NAN_SKIP). */
+#define NAN_SKIP 0.0
+static int check_finite_table(const dyn_contact_table *t, const char *path)
+{
+    static const char *const cols[] = {"y_mm", "yaw_rad", "roll_rad", "z_axle_mm", "dr_mm", "side", "point",
+                                       "primary", "gap_mm", "x_track_mm", "y_track_mm", "z_track_mm",
+                                       "y_wheel_mm", "z_wheel_mm", "y_rail_mm", "z_rail_mm", "rolling_radius_mm",
+                                       "contact_angle_rad", "curv_wheel_per_mm", "curv_rail_per_mm", "A_per_mm",
+                                       "B_per_mm"};
+    for (size_t i = 0; i < dyn_contact_table_size(t); i++) {
+        const dyn_contact_row *r = dyn_contact_table_row(t, i);
+        for (int s = 0; s < 2; s++)
+            for (int k = 0; k < r->side[s].n; k++) {
+                const dyn_contact_point *p = &r->side[s].pt[k];
+                const double v[] = {r->y_mm, r->pose.yaw_rad, r->pose.roll_rad, r->pose.z_axle_mm, r->dr_mm,
+                                    NAN_SKIP, NAN_SKIP, NAN_SKIP, p->gap_mm, p->x_track, p->y_track, p->z_track,
+                                    p->y_wheel, p->z_wheel, p->y_rail, p->z_rail, p->rolling_radius_mm,
+                                    p->contact_angle_rad, p->curv_wheel_lat, p->curv_rail_lat, p->A, p->B};
+                for (size_t c = 0; c < sizeof v / sizeof v[0]; c++)
+                    if (!isfinite(v[c]))
+                        return dyn_error_set(DYN_ENUMERIC, path, 0, "refusing to write a non-finite value (%g) in "
+                                             "column '%s' (y = %g mm): table not written", v[c], cols[c], r->y_mm);
+            }
+    }
+    return 0;
+}
+
 static int write_table(const dyn_contact_table *t, const char *path)
 {
+    /* checked before the file is created, so that a refused table leaves nothing behind */
+    int frc = check_finite_table(t, path);
+    if (frc) return frc;
     char tmp[4096];
     if (snprintf(tmp, sizeof tmp, "%s.tmp", path) >= (int)sizeof tmp)
         return dyn_error_set(DYN_EINVAL, path, 0, "path too long");

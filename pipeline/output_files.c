@@ -62,6 +62,55 @@ int rw_atomic_write(const char *path, const void *data, size_t len)
     return 0;
 }
 
+size_t rw_csv_nonfinite_field(const char *row)
+{
+    size_t field = 1;
+    for (const char *p = row; *p; field++) {
+        const char *e = strchr(p, ',');
+        size_t n = e ? (size_t)(e - p) : strlen(p);
+        char buf[64], *end;
+        if (n > 0 && n < sizeof buf) {
+            memcpy(buf, p, n), buf[n] = '\0';
+            double v = strtod(buf, &end);
+            if (*end == '\0' && !isfinite(v)) return field;
+        }
+        if (!e) break;
+        p = e + 1;
+    }
+    return 0;
+}
+
+/* Name of the k-th (1-based) column of a CSV header line. */
+static void header_column(const char *header, size_t k, char *buf, size_t n)
+{
+    const char *p = header;
+    for (size_t i = 1; i < k && p; i++) p = strchr(p, ',') ? strchr(p, ',') + 1 : NULL;
+    size_t len = p ? strcspn(p, ",") : 1;
+    snprintf(buf, n, "%.*s", (int)(len < n ? len : n - 1), p ? p : "?");
+}
+
+int rw_csv_write_rows(const char *path, const char *header, const char *const *rows, size_t n)
+{
+    size_t cap = strlen(header) + 2;
+    for (size_t i = 0; i < n; i++) {
+        size_t f = rw_csv_nonfinite_field(rows[i]);
+        if (f) {
+            char col[128];
+            header_column(header, f, col, sizeof col);
+            return dyn_error_set(DYN_ENUMERIC, path, 0, "refusing to write a non-finite value in column '%s', "
+                                 "row %zu: not written", col, i + 1);
+        }
+        cap += strlen(rows[i]) + 1;
+    }
+    char *s = malloc(cap), *p = s;
+    if (!s) return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
+    p += sprintf(p, "%s\n", header);
+    for (size_t i = 0; i < n; i++) p += sprintf(p, "%s\n", rows[i]);
+    int rc = rw_atomic_write(path, s, (size_t)(p - s));
+    free(s);
+    return rc;
+}
+
 /* ---- gzip CSV ------------------------------------------------------------------------------ */
 
 struct rw_csvgz {
@@ -381,6 +430,23 @@ const char *rw_json_text(const rw_json *j, size_t *len)
 }
 
 int rw_json_error(const rw_json *j) { return j->err; }
+
+int rw_json_write_file(const rw_json *j, const char *path, int add_newline)
+{
+    if (j->err) {
+        char msg[1024];
+        snprintf(msg, sizeof msg, "%s", dyn_error_message());
+        return dyn_error_set(j->err, path, 0, "%s: not written", msg);
+    }
+    if (!add_newline) return rw_atomic_write(path, j->buf ? j->buf : "", j->len);
+    char *t = malloc(j->len + 1);
+    if (!t) return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
+    if (j->len) memcpy(t, j->buf, j->len);
+    t[j->len] = '\n';
+    int rc = rw_atomic_write(path, t, j->len + 1);
+    free(t);
+    return rc;
+}
 
 /* ---- run directory ------------------------------------------------------------------------- */
 

@@ -15,6 +15,15 @@
 /* Writes len bytes to path atomically. */
 int rw_atomic_write(const char *path, const void *data, size_t len);
 
+/* 1-based index of the first field of a CSV text row that is a non-finite number ("nan", "-inf",
+ * "infinity", ...: what printf makes of NaN/Inf), 0 if there is none. For writers of rows that were
+ * formatted elsewhere (history.csv, checkpoint rows). */
+size_t rw_csv_nonfinite_field(const char *row);
+
+/* Writes header and rows (each without its newline) as a plain CSV file, atomically. A field that is
+ * a non-finite number is refused with DYN_ENUMERIC naming the file, column and row; nothing written. */
+int rw_csv_write_rows(const char *path, const char *header, const char *const *rows, size_t n);
+
 typedef struct rw_csvgz rw_csvgz;
 /* Opens path (temporary until close with commit) and writes the header of ncol columns. */
 int rw_csvgz_open(rw_csvgz **out, const char *path, const char *const *columns, size_t ncol);
@@ -44,6 +53,9 @@ int rw_json_end_array(rw_json *j);
 const char *rw_json_text(const rw_json *j, size_t *len);
 /* First error met while building (0 if none): builders keep going so callers check once. */
 int rw_json_error(const rw_json *j);
+/* Writes the finished text (plus a newline if add_newline) to path atomically; a building error
+ * (e.g. a refused NaN) is returned with the file named in its message and nothing written. */
+int rw_json_write_file(const rw_json *j, const char *path, int add_newline);
 
 /* Run directory. */
 typedef struct rw_outdir rw_outdir;

@@ -686,6 +686,31 @@ static int save_cairo(const rw_figure *f, const char *svg, const char *png)
 }
 #endif
 
+/* Line and marker data may hold NaN (it breaks the line and is not written); limit lines, spans and
+ * fixed axis limits may not: they would be drawn at "nan" in the SVG and written to the CSV. Text
+ * may use NaN for "panel corner" but not Inf. Checked before any of the three files is written. */
+static int check_finite_figure(const rw_figure *f, const char *svg)
+{
+    for (int i = 0; i < f->nrows * f->ncols; i++) {
+        const rw_axes *a = &f->ax[i];
+        if ((a->fixed_x && (!isfinite(a->xmin) || !isfinite(a->xmax))) ||
+            (a->fixed_y && (!isfinite(a->ymin) || !isfinite(a->ymax))))
+            return dyn_error_set(DYN_ENUMERIC, svg, 0, "refusing to draw panel %d with non-finite axis limits", i + 1);
+        for (size_t k = 0; k < a->ns; k++) {
+            const series *s = &a->s[k];
+            int bad = 0;
+            if (s->kind == S_HLINE || s->kind == S_VLINE) bad = !isfinite(s->v0);
+            else if (s->kind == S_XSPAN || s->kind == S_YSPAN) bad = !isfinite(s->v0) || !isfinite(s->v1);
+            else if (s->kind == S_TEXT) bad = isinf(s->v0) || isinf(s->v1);
+            if (bad)
+                return dyn_error_set(DYN_ENUMERIC, svg, 0, "refusing to write a non-finite value (%g, %g) for the "
+                                     "%s '%s' of panel %d: plot not written", s->v0, s->v1, kind_name(s->kind),
+                                     s->label ? s->label : "", i + 1);
+        }
+    }
+    return 0;
+}
+
 int rw_figure_save(rw_figure *f, const char *base_path)
 {
     if (!f || !base_path) return dyn_error_set(DYN_EINVAL, NULL, 0, "figure: no figure or path");
@@ -693,7 +718,9 @@ int rw_figure_save(rw_figure *f, const char *base_path)
     if ((size_t)snprintf(svg, sizeof svg, "%s.svg", base_path) >= sizeof svg) return dyn_error_set(DYN_EINVAL, base_path, 0, "path too long");
     snprintf(png, sizeof png, "%s.png", base_path);
     snprintf(csv, sizeof csv, "%s.csv", base_path);
-    int rc = write_csv(f, csv);
+    int rc = check_finite_figure(f, svg);
+    if (rc) return rc;
+    rc = write_csv(f, csv);
     if (rc) return rc;
 #ifdef RW_PLOT_CAIRO
     return save_cairo(f, svg, png);

@@ -13,6 +13,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <sys/stat.h>
 #include <zlib.h>
 
@@ -94,7 +95,28 @@ struct rw_report {
     char title[256];
     str rows, heads, body;
     int nfig;
+    int numeric_err;      /* a formatted number came out as nan/inf: report.html is not written */
+    char numeric_msg[600];
 };
+
+/* 1 if text holds "nan" or "inf" as a word: what printf makes of NaN/Inf (the run files the report
+ * reads are checked on write, but a hand-edited history.csv holding "nan" reaches here) */
+static int has_nonfinite_word(const char *t)
+{
+    for (const char *p = t; *p; p++) {
+        if (p > t && isalnum((unsigned char)p[-1])) continue;
+        if ((!strncasecmp(p, "nan", 3) || !strncasecmp(p, "inf", 3)) && !isalnum((unsigned char)p[3])) return 1;
+    }
+    return 0;
+}
+
+static void check_numbers(rw_report *r, const char *where, const char *text)
+{
+    if (r->numeric_err || !has_nonfinite_word(text)) return;
+    r->numeric_err = DYN_ENUMERIC;
+    snprintf(r->numeric_msg, sizeof r->numeric_msg, "refusing to write a non-finite value in the %s ('%.200s')",
+             where, text);
+}
 
 const char *rw_report_dir(const rw_report *r) { return r->dir; }
 
@@ -115,11 +137,15 @@ int rw_report_rowf(rw_report *r, const char *key, const char *fmt, ...)
     va_start(ap, fmt);
     vsnprintf(v, sizeof v, fmt, ap);
     va_end(ap);
+    char where[300];
+    snprintf(where, sizeof where, "summary row '%.200s'", key);
+    check_numbers(r, where, v);
     return rw_report_row(r, key, v);
 }
 
 int rw_report_headline(rw_report *r, const char *text)
 {
+    check_numbers(r, "headline", text);
     s_puts(&r->heads, "<p class=\"headline\">");
     s_escape(&r->heads, text);
     s_puts(&r->heads, "</p>\n");
@@ -278,12 +304,11 @@ static int write_html(rw_report *r, const char *kind)
     s_puts(&h, "<p class=\"note\">Written by railwear " RAILWEAR_VERSION " (railwear report). Each plot's data is in "
                "plots/NAME.csv.</p>\n</body></html>\n");
     int rc;
-    if (h.err) rc = dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
-    else {
-        char path[4200];
-        snprintf(path, sizeof path, "%s/report.html", r->dir);
-        rc = rw_atomic_write(path, h.p, h.len);
-    }
+    char path[4200];
+    snprintf(path, sizeof path, "%s/report.html", r->dir);
+    if (r->numeric_err) rc = dyn_error_set(r->numeric_err, path, 0, "%s: report not written", r->numeric_msg);
+    else if (h.err) rc = dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
+    else rc = rw_atomic_write(path, h.p, h.len);
     free(h.p);
     return rc;
 }

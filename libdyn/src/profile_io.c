@@ -524,6 +524,14 @@ typedef void (*body_writer)(sink *s, const dyn_profile *p);
 static int write_atomic(const dyn_profile *p, const char *path, body_writer body)
 {
     if (!p || !path) return dyn_error_set(DYN_EINVAL, NULL, 0, "profile writer: NULL argument");
+    /* profiles are checked on creation, but a NaN written here would only show when the file is read
+     * back (a campaign's profiles of every step): refuse before anything is created */
+    const double *py = dyn_profile_y(p), *pz = dyn_profile_z(p);
+    for (size_t i = 0; i < dyn_profile_size(p); i++)
+        if (!isfinite(py[i]) || !isfinite(pz[i]))
+            return dyn_error_set(DYN_ENUMERIC, path, 0, "refusing to write a non-finite value (%g) in column '%s', "
+                                 "point %zu: profile not written", isfinite(py[i]) ? pz[i] : py[i],
+                                 isfinite(py[i]) ? "z" : "y", i + 1);
     size_t len = strlen(path);
     char *tmp = malloc(len + 16);
     if (!tmp) return dyn_error_set(DYN_ENOMEM, path, 0, "out of memory");
