@@ -296,8 +296,16 @@ static int write_step_profiles(const char *dir, int step, const profiles_t *pr, 
     return 0;
 }
 
+/* Why the step loop of rw_campaign_run ends (same conditions, same order). */
+static const char *stop_reason(const rw_mission *m, const rw_checkpoint *ck, double total_km)
+{
+    if (ck->distance_km >= total_km * (1 - 1e-12)) return "distance";
+    if (m->stop_at_limit && ck->interval_found) return "limit";
+    return "max_steps";
+}
+
 static int write_summary(const char *path, const rw_mission *m, const rw_campaign_opts *o, const rw_checkpoint *ck,
-                         const rw_projection *pj, double wall)
+                         const rw_projection *pj, double wall, double total_km)
 {
     rw_json *j = NULL;
     int rc = rw_json_create(&j);
@@ -322,6 +330,7 @@ static int write_summary(const char *path, const rw_mission *m, const rw_campaig
         rw_json_end_array(j);
     }
     rw_json_key(j, "distance_km"), rw_json_num(j, ck->distance_km);
+    rw_json_key(j, "stopped_by"), rw_json_str(j, stop_reason(m, ck, total_km));
     rw_json_key(j, "steps"), rw_json_int(j, ck->step);
     rw_json_key(j, "cases"), rw_json_int(j, (long long)m->n_cases);
     rw_json_key(j, "wear_law"), rw_json_str(j, m->law == RW_LAW_USFD ? "usfd" : "archard");
@@ -547,8 +556,10 @@ int rw_campaign_run(const rw_mission *m, const rw_campaign_opts *o, rw_campaign_
             for (int s = 0; s < 2; s++) {
                 double dl;
                 wear_limit_param which;
+                /* the earliest crossing of all wheels: interval_found is only set after this loop, so
+                 * "first found" is an empty limiting_param (a worn-past-limit start had the last wheel win) */
                 if (wear_interval_between(&lim, ck.distance_km, &wprev[k][s], d1, &wnow[k][s], &dl, &which) == 0 &&
-                    which != WEAR_LIMIT_NONE && (!ck.interval_found || dl < ck.interval_km)) {
+                    which != WEAR_LIMIT_NONE && (!ck.limiting_param[0] || dl < ck.interval_km)) {
                     ck.interval_km = dl;
                     snprintf(ck.limiting_param, sizeof ck.limiting_param, "%s", wear_limit_name(which));
                     wheel_name(k, s, ck.limiting_wheel, sizeof ck.limiting_wheel);
@@ -594,7 +605,7 @@ int rw_campaign_run(const rw_mission *m, const rw_campaign_opts *o, rw_campaign_
         if (rc == 0 && !ck.interval_found)
             rc = rw_campaign_project(ck.rows, ck.n_rows, 2 * DYN_VEH_NWS, history_wheel_name, m->Sh_max_mm,
                                      m->Sd_min_mm, m->qR_min_mm, &res->projection);
-        if (rc == 0) rc = write_summary(sum_path, m, o, &ck, &res->projection, wall);
+        if (rc == 0) rc = write_summary(sum_path, m, o, &ck, &res->projection, wall, total_km);
         memset(ck.wheel, 0, sizeof ck.wheel);
         ck.n_rails = 0;
     }
@@ -625,6 +636,8 @@ int rw_campaign_run(const rw_mission *m, const rw_campaign_opts *o, rw_campaign_
     snprintf(res->limiting_parameter, sizeof res->limiting_parameter, "%s", ck.limiting_param);
     snprintf(res->limiting_wheel, sizeof res->limiting_wheel, "%s", ck.limiting_wheel);
     res->wall_s = wall;
+    res->target_km = total_km;
+    snprintf(res->stopped_by, sizeof res->stopped_by, "%s", stop_reason(m, &ck, total_km));
     snprintf(res->history_path, sizeof res->history_path, "%s", hist_path);
     snprintf(res->summary_path, sizeof res->summary_path, "%s", sum_path);
     profiles_free(&cur);

@@ -41,6 +41,10 @@ typedef struct {
     char limiting_wheel[16];     /* "ws1_left" ... */
     rw_projection projection;    /* when no limit was reached: the trend's projection (campaign_projection.h) */
     double wall_s;
+    /* why the loop ended: "distance" (the requested distance run), "limit" (stop_at_limit), or
+     * "max_steps" (the mission's safety limit on wear steps, before the distance) */
+    char stopped_by[16];
+    double target_km;            /* the distance requested */
     char history_path[4200], summary_path[4200];
 } rw_campaign_result;
 

@@ -152,7 +152,8 @@ static int read_points(const char *path, const char *text, size_t len, size_t *p
                        dyn_profile_kind kind, dyn_profile **out)
 {
     /* each point line has at least 4 bytes ("0 0\n"): a larger count is damage, and allocating it
-     * could ask for terabytes (found by fuzz_checkpoint) */
+     * could ask for terabytes (seen while writing fuzz_checkpoint: libFuzzer counts a
+     * huge malloc as a crash) */
     if (n > (*pos <= len ? (len - *pos) / 4 + 1 : 0))
         return dyn_error_set(DYN_EINPUT, path, *lineno, "damaged checkpoint: %zu points announced, the file is "
                              "too short for them", n);

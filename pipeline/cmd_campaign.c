@@ -47,6 +47,12 @@ int rw_campaign_main(const char *cmd, const char *mission_path, const char *out,
     int ec = 0;
     if (rc) ec = o.mpi_rank == 0 ? rw_report_error(cmd, rc) : rw_exit_code(rc);
     else if (o.mpi_rank == 0) {
+        /* tiny wear-step thresholds make many short steps: the mission's max_steps ends the run early,
+         * which must not look like a finished distance */
+        if (!strcmp(r.stopped_by, "max_steps"))
+            fprintf(stderr, "railwear %s: stopped after max_steps = %.0f wear steps at %.3f of %.3f km, before the "
+                    "requested distance (raise max_steps in the mission; many short steps come from small "
+                    "wheel_step_mm / rail_step_mm)\n", cmd, m->max_steps, r.distance_km, r.target_km);
         /* the report is part of every campaign's outputs */
         int rr = rw_report_run(out, NULL);
         if (rr) fprintf(stderr, "railwear %s: the campaign finished but its report failed: %s\n", cmd, dyn_error_message());

@@ -282,6 +282,21 @@ static int build_summary(rw_json *j, const rw_case *c, const run_ctx *r, const d
     return rw_json_error(j);
 }
 
+/* Extreme but legal inputs stop the solver with CVODE's own words; say what the user can change
+ * (found with tests/cli/extreme_inputs.sh: 0.5 km/h with 0.5 m output intervals exceeds the step
+ * budget of one interval; mu = 0.6 on R 100 m needs a tighter tolerance). */
+static void solver_hint(const char *msg, const rw_case *c)
+{
+    if (strstr(msg, "CV_TOO_MUCH_WORK"))
+        fprintf(stderr, "railwear sim: hint: more than solver.max_steps (%ld) solver steps in one output interval; "
+                "at low speed an output interval in metres is long in time: shorten output.interval_m / "
+                "interval_s or raise solver.max_steps\n", c->options.max_steps > 0 ? c->options.max_steps : 20000L);
+    else if (strstr(msg, "CV_CONV_FAILURE") || strstr(msg, "CV_ERR_FAILURE"))
+        fprintf(stderr, "railwear sim: hint: the solver did not converge (rtol %g); if no wheel climbed its rail, "
+                "a tighter solver.rtol (e.g. rtol/5) usually gets through (railwear campaign retries so)\n",
+                c->options.rtol);
+}
+
 static int run_case(rw_case *c, const char *out_dir, int json)
 {
     dyn_sim *sim = NULL;
@@ -315,10 +330,12 @@ static int run_case(rw_case *c, const char *out_dir, int json)
     else rw_csvgz_close(r.ct, 0);
     r.ct = NULL;
     if (!rc) rc = rw_json_create(&j);
-    if (!rc) rc = build_summary(j, c, &r, dyn_sim_get_summary(sim));
+    if (!rc) {
+        build_summary(j, c, &r, dyn_sim_get_summary(sim));
+        rc = rw_json_write_file(j, rw_outdir_path(od, "summary.json"), 0); /* names the file on a refusal */
+    }
     size_t len = 0;
     const char *text = j ? rw_json_text(j, &len) : "";
-    if (!rc) rc = rw_atomic_write(rw_outdir_path(od, "summary.json"), text, len);
     int rc2 = rw_outdir_end(od, rc == 0);
     if (!rc) rc = rc2;
     if (!rc && json) fwrite(text, 1, len, stdout);
@@ -326,6 +343,7 @@ static int run_case(rw_case *c, const char *out_dir, int json)
     dyn_sim_free(sim);
     if (rc) {
         fprintf(stderr, "railwear sim: %s\n", dyn_error_message());
+        solver_hint(dyn_error_message(), c);
         return rc == DYN_EINPUT ? RW_EXIT_INPUT : RW_EXIT_RUNTIME;
     }
     return 0;
