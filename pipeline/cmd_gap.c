@@ -182,6 +182,46 @@ static int cmd_synth(int argc, char **argv)
 }
 
 /* ---------------------------------------------------------------- diagnosis outputs */
+/* Shares of the residual energy summed by channel type (by_zone 0) or by track zone (1), largest first. */
+static size_t where_totals(const rw_gap_result *r, int by_zone, char names[][32], double *share, size_t max)
+{
+    size_t n = 0;
+    for (size_t i = 0; i < r->n_where; i++) {
+        const char *key = by_zone ? r->where[i].zone : r->where[i].channel;
+        size_t q = 0;
+        while (q < n && strcmp(names[q], key)) q++;
+        if (q == n) {
+            if (n == max) continue;
+            snprintf(names[n], 32, "%s", key);
+            share[n++] = 0;
+        }
+        share[q] += r->where[i].share;
+    }
+    for (size_t a = 1; a < n; a++)
+        for (size_t b = a; b > 0 && share[b] > share[b - 1]; b--) {
+            char t[32];
+            double ts = share[b];
+            memcpy(t, names[b], 32), memcpy(names[b], names[b - 1], 32), memcpy(names[b - 1], t, 32);
+            share[b] = share[b - 1], share[b - 1] = ts;
+        }
+    return n;
+}
+
+static void json_totals(rw_json *j, const rw_gap_result *r, int by_zone)
+{
+    char names[32][32];
+    double share[32];
+    size_t n = where_totals(r, by_zone, names, share, 32);
+    rw_json_begin_array(j);
+    for (size_t i = 0; i < n; i++) {
+        rw_json_begin_object(j);
+        rw_json_key(j, by_zone ? "zone" : "channel"), rw_json_str(j, names[i]);
+        rw_json_key(j, "share"), rw_json_num(j, share[i]);
+        rw_json_end_object(j);
+    }
+    rw_json_end_array(j);
+}
+
 static int write_summary(rw_json *j, const rw_gap_result *r, const char *case_path, const char *mpath)
 {
     rw_json_begin_object(j);
@@ -199,6 +239,10 @@ static int write_summary(rw_json *j, const rw_gap_result *r, const char *case_pa
     rw_json_key(j, "outliers_removed"), rw_json_int(j, (long long)r->n_outliers);
     rw_json_key(j, "outside_simulation"), rw_json_int(j, (long long)r->n_outside);
     rw_json_end_object(j);
+    rw_json_key(j, "where_by_channel");
+    json_totals(j, r, 0);
+    rw_json_key(j, "where_by_zone");
+    json_totals(j, r, 1);
     rw_json_key(j, "where");
     rw_json_begin_array(j);
     for (size_t i = 0; i < r->n_where; i++) {
@@ -393,6 +437,15 @@ static int cmd_diagnose(int argc, char **argv)
     if (!rc && !json) {
         printf("gap of %s: lag %.2f m, %zu values (%zu missing, %zu spikes removed), %d runs in %.0f s\n", case_path,
                r->lag_m, r->n_values, r->n_missing, r->n_outliers, r->n_runs, r->wall_s);
+        char names[32][32];
+        double share[32];
+        size_t nz = where_totals(r, 1, names, share, 32);
+        printf("  where (zones):   ");
+        for (size_t i = 0; i < nz && i < 4; i++) printf("%s%s %.0f %%", i ? ", " : "", names[i], 100 * share[i]);
+        nz = where_totals(r, 0, names, share, 32);
+        printf("\n  where (channels):");
+        for (size_t i = 0; i < nz && i < 5; i++) printf("%s %s %.0f %%", i ? "," : "", names[i], 100 * share[i]);
+        printf("\n");
         for (size_t i = 0; i < r->n_where && i < 5; i++)
             printf("  where: %-15s %-15s ws%d  %5.1f %% of the residual (bias %3.0f %%)\n", r->where[i].channel,
                    r->where[i].zone, r->where[i].wheelset, 100 * r->where[i].share, 100 * r->where[i].bias_share);

@@ -143,23 +143,64 @@ static int fit_candidate(const fit_ctx *f, rw_gap_candidate *c, int max_iter, do
         goto done;
     }
     double u[RW_GAP_MAX_PARAMS], J[RW_GAP_MAX_PARAMS][RW_GAP_MAX_PARAMS] = {{0}};
-    for (int p = 0; p < np; p++) u[p] = rw_gap_param_to_unit(&e->p[p], e->p[p].probe);
-    if ((rc = run_unit(f, e, u, best_model))) goto done;
-    c->n_runs++;
-    train_vector(f, best_model, fv);
-    double cost = 0;
-    for (size_t k = 0; k < ntr; k++) cost += fv[k] * fv[k];
+    /* start from the best of three points along the box diagonal through the probe (a run that fails,
+     * e.g. a solver failure at an extreme value, counts as infinitely bad) */
+    double cost = INFINITY;
+    const double starts[3] = {-1.0, 0.12, 0.88};
+    for (int st = 0; st < 3; st++) {
+        double us[RW_GAP_MAX_PARAMS];
+        for (int p = 0; p < np; p++) us[p] = st == 0 ? rw_gap_param_to_unit(&e->p[p], e->p[p].probe) : starts[st];
+        int rcs = run_unit(f, e, us, model);
+        c->n_runs++;
+        if (rcs == DYN_ENOMEM) {
+            rc = rcs;
+            goto done;
+        }
+        if (rcs) {
+            snprintf(c->message, sizeof c->message, "%s", dyn_error_message());
+            continue;
+        }
+        train_vector(f, model, fp[0]);
+        double cs = 0;
+        for (size_t k = 0; k < ntr; k++) cs += fp[0][k] * fp[0][k];
+        if (cs < cost) {
+            cost = cs;
+            memcpy(u, us, sizeof us);
+            memcpy(fv, fp[0], ntr * sizeof *fv);
+            memcpy(best_model, model, nv * sizeof *model);
+        }
+    }
+    if (!isfinite(cost)) {
+        rc = DYN_ENUMERIC;
+        goto done;
+    }
+    c->message[0] = '\0';
     double lambda = 1e-2;
-    for (int it = 0; it < max_iter; it++) {
-        /* Jacobian columns */
-        for (int p = 0; p < np; p++) {
-            double h = u[p] + 0.04 <= 1.0 ? 0.04 : -0.04, up[RW_GAP_MAX_PARAMS];
-            memcpy(up, u, sizeof up);
-            up[p] += h;
-            if ((rc = run_unit(f, e, up, model))) goto done;
-            c->n_runs++;
-            train_vector(f, model, fp[p]);
-            for (size_t k = 0; k < ntr; k++) fp[p][k] = -(fp[p][k] - fv[k]) / h; /* d model / du, normalised */
+    double *tv = malloc((ntr ? ntr : 1) * sizeof *tv);
+    if (!tv) {
+        rc = DYN_ENOMEM;
+        goto done;
+    }
+    for (int it = 0, need_fd = 1; it < max_iter; it++) {
+        int fresh = need_fd; /* Jacobian from finite differences at u this iteration (else Broyden) */
+        if (need_fd) {
+            for (int p = 0; p < np; p++) {
+                double h = u[p] + 0.04 <= 1.0 ? 0.04 : -0.04, up[RW_GAP_MAX_PARAMS];
+                memcpy(up, u, sizeof up);
+                up[p] += h;
+                rc = run_unit(f, e, up, model);
+                c->n_runs++;
+                if (rc && rc != DYN_ENOMEM && u[p] - h >= 0.0 && u[p] - h <= 1.0) { /* failed: the other side */
+                    h = -h, up[p] = u[p] + h;
+                    rc = run_unit(f, e, up, model);
+                    c->n_runs++;
+                }
+                if (rc) break;
+                train_vector(f, model, fp[p]);
+                for (size_t k = 0; k < ntr; k++) fp[p][k] = -(fp[p][k] - fv[k]) / h; /* d model / du, normalised */
+            }
+            if (rc) break;
+            need_fd = 0;
         }
         double A[RW_GAP_MAX_PARAMS][RW_GAP_MAX_PARAMS] = {{0}}, g[RW_GAP_MAX_PARAMS] = {0};
         for (int p = 0; p < np; p++) {
@@ -168,9 +209,9 @@ static int fit_candidate(const fit_ctx *f, rw_gap_candidate *c, int max_iter, do
             for (size_t k = 0; k < ntr; k++) g[p] += fp[p][k] * fv[k];
         }
         memcpy(J, A, sizeof A);
-        int accepted = 0;
+        int accepted = 0, converged = 0;
         double step = 0;
-        for (int tries = 0; tries < 4 && !accepted; tries++) {
+        for (int tries = 0; tries < 3 && !accepted; tries++) {
             double M[2][2] = {{0}}, d[2] = {0};
             for (int p = 0; p < np; p++) {
                 for (int q = 0; q < np; q++) M[p][q] = A[p][q];
@@ -183,40 +224,57 @@ static int fit_candidate(const fit_ctx *f, rw_gap_candidate *c, int max_iter, do
                 d[0] = (M[1][1] * g[0] - M[0][1] * g[1]) / det;
                 d[1] = (M[0][0] * g[1] - M[1][0] * g[0]) / det;
             }
-            double un[RW_GAP_MAX_PARAMS];
+            double un[RW_GAP_MAX_PARAMS], du[RW_GAP_MAX_PARAMS], du2 = 0;
             step = 0;
             for (int p = 0; p < np; p++) {
                 un[p] = fmin(1.0, fmax(0.0, u[p] + d[p]));
-                step = fmax(step, fabs(un[p] - u[p]));
+                du[p] = un[p] - u[p], du2 += du[p] * du[p];
+                step = fmax(step, fabs(du[p]));
             }
-            if (step < 1e-4) break;
-            if ((rc = run_unit(f, e, un, model))) goto done;
+            if (step < 1e-4) {
+                converged = 1;
+                break;
+            }
+            int rct = run_unit(f, e, un, model);
             c->n_runs++;
-            double *tv = malloc((ntr ? ntr : 1) * sizeof *tv);
-            if (!tv) {
-                rc = DYN_ENOMEM;
-                goto done;
+            if (rct == DYN_ENOMEM) {
+                rc = rct;
+                break;
+            }
+            if (rct) { /* the model fails there: a rejected step */
+                lambda *= 5;
+                continue;
             }
             train_vector(f, model, tv);
             double cn = 0;
             for (size_t k = 0; k < ntr; k++) cn += tv[k] * tv[k];
+            /* Broyden update of d model / du along the step (dm = fv - tv) */
+            for (size_t k = 0; k < ntr; k++) {
+                double pred = 0;
+                for (int p = 0; p < np; p++) pred += fp[p][k] * du[p];
+                double corr = (fv[k] - tv[k] - pred) / du2;
+                for (int p = 0; p < np; p++) fp[p][k] += corr * du[p];
+            }
             if (cn < cost) {
                 accepted = 1;
-                double gain = (cost - cn) / cost;
+                converged = (cost - cn) < 1e-3 * cost || step < 2e-3;
                 memcpy(u, un, sizeof un);
                 memcpy(fv, tv, ntr * sizeof *fv);
                 memcpy(best_model, model, nv * sizeof *model);
                 cost = cn;
                 lambda /= 3;
-                free(tv);
-                if (gain < 1e-3) it = max_iter; /* converged */
             } else {
                 lambda *= 5;
-                free(tv);
             }
         }
-        if (!accepted || step < 2e-3) break;
+        if (rc || converged) break;
+        if (!accepted) {
+            if (fresh) break; /* no descent even with a fresh Jacobian */
+            need_fd = 1;
+        }
     }
+    free(tv);
+    if (rc) goto done;
     /* formal uncertainty from the last Jacobian: cov_u = s^2 (J'J)^-1 */
     double s2 = ntr > (size_t)np ? cost / (double)(ntr - (size_t)np) : 0;
     double inv[2] = {0, 0};

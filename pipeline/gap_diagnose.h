@@ -26,11 +26,11 @@ typedef struct {
     double max_lag_m;     /* lag search range +- (5 m) */
     double min_shrink;    /* significance threshold on the penalised held-out shrink (0.15) */
     double param_penalty; /* subtracted from the shrink per fitted parameter (0.03) */
-    int n_fit;            /* candidates fitted, by signature score (4) */
+    int n_fit;            /* candidates fitted, by signature score (3) */
     int max_iter;         /* Levenberg-Marquardt iterations per candidate (8) */
     int threads;          /* OpenMP threads for the runs (0: default) */
 } rw_gap_opts;
-#define RW_GAP_OPTS_INIT {20.0, 5.0, 0.15, 0.03, 4, 8, 0}
+#define RW_GAP_OPTS_INIT {20.0, 5.0, 0.15, 0.03, 3, 8, 0}
 
 typedef struct {
     char channel[24];    /* channel type, e.g. "gauge_dyn_mm" */

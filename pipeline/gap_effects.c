@@ -130,17 +130,20 @@ static int apply_creep_saturation(rw_case *c, const double *v)
     return 0;
 }
 
-/* irregularity amplitude: the PSD track of PHYSICS.md §9 (seeded by the case) scaled by v */
+/* irregularity amplitude: the PSD of PHYSICS.md §9 (seeded by the case) with the scale v, over the
+ * 1..25 m band of the shipped irregular tracks (missions/tracks/straight-irregular.yaml, scale 0.08);
+ * a case with its own PSD irregularity keeps its band and gets the scale v */
 static int apply_irregularity(rw_case *c, const double *v)
 {
     dyn_irregularity *ir = &c->track.irregularity;
+    if (ir->mode == DYN_IRR_SAMPLED)
+        return dyn_error_set(DYN_EINPUT, c->path, 0, "effect irregularity: the case's irregularity is a measured record");
     if (ir->mode == DYN_IRR_NONE) {
         ir->mode = DYN_IRR_PSD;
-        ir->scale = v[0];
+        ir->lambda_min_m = 1.0, ir->lambda_max_m = 25.0;
         if (c->seed_given) ir->seed = c->seed;
-    } else {
-        ir->scale *= v[0];
     }
+    ir->scale = v[0];
     return 0;
 }
 
@@ -162,7 +165,7 @@ const rw_gap_effect rw_gap_effects[] = {
     {"creep_saturation", "creep-force saturation at large creepage (Polach falling friction)", 1,
      {{"polach_A", 0.3, 1.0, 0.5, 0}}, apply_creep_saturation},
     {"irregularity", "track irregularity amplitude (PSD of PHYSICS.md 9, case seed)", 1,
-     {{"scale", 0.2, 3.0, 1.0, 1}}, apply_irregularity},
+     {{"scale", 0.02, 0.3, 0.08, 1}}, apply_irregularity},
 };
 const size_t rw_gap_n_effects = sizeof rw_gap_effects / sizeof rw_gap_effects[0];
 
