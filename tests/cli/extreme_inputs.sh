@@ -231,11 +231,11 @@ echo "just outside the legal range: exit 2 naming the key"
 sed 's/radius_m: 50,/radius_m: 49,/' "$D/mission-r50.yaml" >"$tmp/r49.yaml"
 sed -i "s|\.\./\.\./\.\./missions/|$RW_SOURCE_DIR/missions/|" "$tmp/r49.yaml"
 run r49 campaign "$tmp/r49.yaml" --out "$tmp/c_r49" --distance 1
-[ "$rc" -eq 2 ] && grep -q "r49.yaml:[0-9]*.*radius_m" "$tmp/r49.stderr" && [ ! -e "$tmp/c_r49" ] && ok ||
+[ "$rc" -eq 2 ] && grep -q "r49.yaml:[0-9][0-9]*: radius_m = 49 is out of range" "$tmp/r49.stderr" && [ ! -e "$tmp/c_r49" ] && ok ||
     ko "R 49 m: exit $rc: $(cat "$tmp/r49.stderr")"
 printf 'include: %s\nspeed_kmh: 0\n' "$D/sim-slow.yaml" >"$tmp/v0.yaml"
 run v0 sim "$tmp/v0.yaml" --out "$tmp/v0" --distance 1
-[ "$rc" -eq 2 ] && grep -q "v0.yaml:[0-9]*.*speed_kmh" "$tmp/v0.stderr" && [ ! -e "$tmp/v0" ] && ok ||
+[ "$rc" -eq 2 ] && grep -q "v0.yaml:[0-9][0-9]*: speed_kmh must be > 0" "$tmp/v0.stderr" && [ ! -e "$tmp/v0" ] && ok ||
     ko "speed 0: exit $rc: $(cat "$tmp/v0.stderr")"
 
 echo "$pass passed, $fail failed"
