@@ -506,6 +506,14 @@ int rw_campaign_run(const rw_mission *m, const rw_campaign_opts *o, rw_campaign_
             return dyn_error_set(DYN_EINPUT, ckpt_path, 0, "the checkpoint belongs to another version of the "
                                  "mission file %s (checksum differs); refusing to resume", m->path);
         }
+        /* the cases index the rails by class: a checkpoint with another count would be read past its end */
+        size_t want_rails = m->is_route ? 0 : 2 * m->n_classes;
+        if (ck.n_rails != want_rails) {
+            size_t got = ck.n_rails;
+            rw_checkpoint_clear(&ck);
+            return dyn_error_set(DYN_EINPUT, ckpt_path, 0, "damaged checkpoint: %zu rail profiles, the mission has "
+                                 "%zu; refusing to resume", got, want_rails);
+        }
         for (int k = 0; k < DYN_VEH_NWS; k++)
             for (int s = 0; s < 2; s++) cur.wheel[k][s] = ck.wheel[k][s], ck.wheel[k][s] = NULL;
         cur.n_rails = ck.n_rails;

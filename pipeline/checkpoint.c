@@ -256,7 +256,7 @@ int rw_checkpoint_read(const char *path, rw_checkpoint *c)
             if (rw_csv_nonfinite_field(line + 4))
                 rc = dyn_error_set(DYN_EINPUT, path, lineno, "damaged checkpoint: non-finite number in a history row");
             else rc = rw_checkpoint_add_row(c, line + 4);
-        }        else
+        } else
             rc = dyn_error_set(DYN_EINPUT, path, lineno, "damaged checkpoint: unexpected line");
     }
     for (int k = 0; rc == 0 && k < DYN_VEH_NWS; k++)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Campaign determinism and resume (issue 6): --threads 1 and --threads 2 give byte-identical
 # history.csv; a run killed with SIGKILL after a finished step and resumed gives the same bytes as an
-# uninterrupted run; a damaged or truncated checkpoint is refused (exit 2, message) and left as it was.
+# uninterrupted run; a damaged or truncated checkpoint, or one whose rail profiles are missing under a
+# correct checksum, is refused (exit 2, message) and left as it was.
 # Physics: the wheel flange wears, so Sd of the leading outer wheel falls with distance.
 set -u
 pass=0; fail=0
@@ -42,6 +43,22 @@ cmp -s "$tmp/a/checkpoint.txt" "$tmp/ck.altered" && ok || bad "refused checkpoin
 head -c 2000 "$tmp/ck.orig" > "$tmp/a/checkpoint.txt"
 "$RAILWEAR" campaign "$M" --out "$tmp/a" --distance $((D + 2)) --resume > /dev/null 2> "$tmp/err"; rc=$?
 [ $rc -eq 2 ] && grep -q "checkpoint" "$tmp/err" && ok || bad "truncated checkpoint not refused (exit $rc)"
+# rail profiles removed, checksum recomputed (structure damage the CRC cannot see): refused, not read past
+python3 - "$tmp/ck.orig" "$tmp/a/checkpoint.txt" <<'PY'
+import sys, zlib
+lines, out, i = open(sys.argv[1]).read().splitlines()[:-1], [], 0
+while i < len(lines):
+    if lines[i].startswith("profile rail "):
+        i += 1 + int(lines[i].split()[-1])
+        continue
+    out.append(lines[i])
+    i += 1
+body = ("\n".join(out) + "\n").encode()
+open(sys.argv[2], "wb").write(body + b"crc32 %08x\n" % (zlib.crc32(body) & 0xffffffff))
+PY
+"$RAILWEAR" campaign "$M" --out "$tmp/a" --distance $((D + 2)) --resume > /dev/null 2> "$tmp/err"; rc=$?
+[ $rc -eq 2 ] && grep -q "0 rail profiles, the mission has 4" "$tmp/err" && ok ||
+  bad "checkpoint without rails not refused (exit $rc): $(cat "$tmp/err")"
 
 # physics: Sd of the leading left wheel (the outer wheel of the right-hand curve) falls
 python3 - "$tmp/b/history.csv" <<'PY' && ok || bad "Sd does not fall with distance"
