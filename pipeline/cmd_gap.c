@@ -16,7 +16,7 @@
 #include <string.h>
 
 static const char help[] =
-    "usage: railwear gap --measured DATA --case CASE.yaml --out DIR [--json] [--threads N]\n"
+    "usage: railwear gap --measured DATA --case CASE.yaml --out DIR [--json] [--threads N] [--effects A,B,...]\n"
     "       railwear gap synth --case CASE.yaml --effect NAME[=VALUE,...] [--effect ...] [--noise SIGMA]\n"
     "                          [--seed N] [--channels A,B,...] --out DATA\n"
     "       railwear gap --list-effects [--json]\n"
@@ -27,6 +27,7 @@ static const char help[] =
     "significant), DIR/traces.csv.gz (measured, baseline, corrected per channel) and DIR/gap.svg/.png.\n"
     "  --json          print summary.json to stdout\n"
     "  --threads N     runs in parallel (OpenMP; results do not depend on it)\n"
+    "  --effects A,B   candidates to try (default: the whole library)\n"
     "synth writes pseudo-measured data from CASE with the effects switched on (no VALUE: a random\n"
     "magnitude within the bounds, from the seed), Gaussian noise of SIGMA times each channel's spread\n"
     "(0.02), a random track-position lag of up to 2 m, a few missing values and spikes. The file keeps\n"
@@ -143,7 +144,7 @@ static int cmd_synth(int argc, char **argv)
                 return rw_usage_error("gap synth", "--channels: unknown channel '%s'", tok);
     } else nch = rw_channel_all(ch, RW_MEASURED_MAX_COLS);
     rw_gap_trace t;
-    int rc = rw_gap_simulate(case_path, on, n_on, ch, nch, &t);
+    int rc = rw_gap_simulate(case_path, on, n_on, ch, nch, NULL, &t);
     if (rc) return rw_report_error("gap synth", rc);
     char names[RW_MEASURED_MAX_COLS][32];
     const char *cols[RW_MEASURED_MAX_COLS];
@@ -177,7 +178,12 @@ static int cmd_synth(int argc, char **argv)
     rc = rw_measured_write(m, out);
     rw_measured_free(m);
     if (rc) return rw_report_error("gap synth", rc);
-    printf("%s: %zu channels x %zu rows\n", out, nch, rows);
+    /* the drawn values go to the terminal only, never into the file */
+    printf("%s: %zu channels x %zu rows; effects:", out, nch, rows);
+    for (size_t i = 0; i < n_on; i++)
+        for (int p = 0; p < on[i].effect->np; p++)
+            printf(" %s.%s=%.6g", on[i].effect->name, on[i].effect->p[p].name, on[i].v[p]);
+    printf("%s; lag %.3f m, noise %.3g\n", n_on ? "" : " none", lag, noise);
     return 0;
 }
 
@@ -401,7 +407,14 @@ static int cmd_diagnose(int argc, char **argv)
         if (!strcmp(a, "--measured")) mpath = argv[++i];
         else if (!strcmp(a, "--case")) case_path = argv[++i];
         else if (!strcmp(a, "--out")) out = argv[++i];
-        else if (!strcmp(a, "--threads")) {
+        else if (!strcmp(a, "--effects")) {
+            opts.effects = argv[++i];
+            char buf[1024];
+            snprintf(buf, sizeof buf, "%s", opts.effects);
+            for (char *tok = strtok(buf, ","); tok; tok = strtok(NULL, ","))
+                if (!rw_gap_effect_find(tok))
+                    return rw_usage_error("gap", "--effects: unknown effect '%s' (railwear gap --list-effects)", tok);
+        } else if (!strcmp(a, "--threads")) {
             double v;
             if (rw_parse_double(argv[++i], &v) || v < 1 || v > 256 || v != floor(v))
                 return rw_usage_error("gap", "--threads: expected an integer 1..256");

@@ -25,6 +25,7 @@ typedef struct {
     const rw_gap_result *r;
     const unsigned char *use; /* per value: 0 unused, 1 training, 2 held-out */
     const double *base;       /* baseline model values (fallback where a run has none) */
+    dyn_table_cache *cache;   /* contact tables shared by all runs */
 } fit_ctx;
 
 static int cmp_double(const void *a, const void *b)
@@ -105,7 +106,7 @@ static int run_unit(const fit_ctx *f, const rw_gap_effect *e, const double *u, d
     rw_gap_on on = {e, {0}};
     for (int p = 0; p < e->np; p++) on.v[p] = rw_gap_param_from_unit(&e->p[p], u[p]);
     rw_gap_trace t;
-    int rc = rw_gap_simulate(f->case_path, &on, 1, f->r->ch, f->r->nch, &t);
+    int rc = rw_gap_simulate(f->case_path, &on, 1, f->r->ch, f->r->nch, f->cache, &t);
     if (rc) return rc;
     model_matrix(&t, f->r->x, f->r->n_rows, f->r->nch, f->base, model);
     rw_gap_trace_free(&t);
@@ -455,6 +456,9 @@ int rw_gap_diagnose(const char *case_path, const rw_measured *m, const char *mpa
     unsigned char *use = calloc(nv ? nv : 1, 1);
     int rc = 0;
     rw_gap_trace bt = {0};
+    dyn_table_cache *cache = NULL;
+    if (!rc) rc = dyn_table_cache_create(&cache);
+    if (rc) goto fail;
     if (!r->ch || !r->scale || !r->x || !r->meas || !r->base || !r->corr || !r->heldout || !use) {
         rc = DYN_ENOMEM;
         goto fail;
@@ -483,7 +487,7 @@ int rw_gap_diagnose(const char *case_path, const rw_measured *m, const char *mpa
         r->scale[j] = fmax(sqrt(fmax(var, 0)), fl);
     }
     /* baseline and alignment */
-    if ((rc = rw_gap_simulate(case_path, NULL, 0, r->ch, r->nch, &bt))) goto fail;
+    if ((rc = rw_gap_simulate(case_path, NULL, 0, r->ch, r->nch, cache, &bt))) goto fail;
     r->n_runs++;
     r->lag_m = estimate_lag(r, m->x, &bt, opts->max_lag_m);
     for (size_t i = 0; i < r->n_rows; i++) r->x[i] = m->x[i] + r->lag_m;
@@ -511,19 +515,34 @@ int rw_gap_diagnose(const char *case_path, const rw_measured *m, const char *mpa
     if ((rc = where_decompose(r, case_path, bt.ws_offset_m))) goto fail;
 
     /* which: signatures of every effect at its probe */
-    fit_ctx f = {case_path, r, use, r->base};
+    fit_ctx f = {case_path, r, use, r->base, cache};
     double sse_t0, sse_h0;
     size_t nt0, nh0;
     residual_sse(&f, r->base, &sse_t0, &sse_h0, &nt0, &nh0);
-    r->n_cand = rw_gap_n_effects < 16 ? rw_gap_n_effects : 16;
+    r->n_cand = 0;
+    for (size_t e = 0; e < rw_gap_n_effects && r->n_cand < 16; e++) {
+        const char *list = opts->effects, *name = rw_gap_effects[e].name;
+        int on = !list;
+        for (const char *p = list; p && *p && !on;) {
+            size_t len = strcspn(p, ",");
+            on = len == strlen(name) && !strncmp(p, name, len);
+            p += len + (p[len] == ',');
+        }
+        if (on) r->cand[r->n_cand++].effect = &rw_gap_effects[e];
+    }
+    if (!r->n_cand) {
+        rc = dyn_error_set(DYN_EINPUT, NULL, 0, "no known effect in '%s' (railwear gap --list-effects)", opts->effects);
+        goto fail;
+    }
     int nthreads = opts->threads > 0 ? opts->threads : omp_get_max_threads();
     int err = 0;
     char errmsg[512] = "";
 #pragma omp parallel for schedule(dynamic) num_threads(nthreads)
     for (size_t e = 0; e < r->n_cand; e++) {
         rw_gap_candidate *c = &r->cand[e];
+        const rw_gap_effect *eff = c->effect;
         memset(c, 0, sizeof *c);
-        c->effect = &rw_gap_effects[e];
+        c->effect = eff;
         double *model = malloc(nv * sizeof *model);
         double u[RW_GAP_MAX_PARAMS];
         for (int p = 0; p < c->effect->np; p++) u[p] = rw_gap_param_to_unit(&c->effect->p[p], c->effect->p[p].probe);
@@ -603,11 +622,13 @@ int rw_gap_diagnose(const char *case_path, const rw_measured *m, const char *mpa
     for (size_t e = 0; e < r->n_cand; e++) r->n_runs += r->cand[e].n_runs;
     r->wall_s = now_s() - t0;
     rw_gap_trace_free(&bt);
+    dyn_table_cache_free(cache);
     free(use);
     *out = r;
     return 0;
 fail:
     rw_gap_trace_free(&bt);
+    dyn_table_cache_free(cache);
     free(use);
     rw_gap_result_free(r);
     return rc;

@@ -29,8 +29,9 @@ typedef struct {
     int n_fit;            /* candidates fitted, by signature score (3) */
     int max_iter;         /* Levenberg-Marquardt iterations per candidate (8) */
     int threads;          /* OpenMP threads for the runs (0: default) */
+    const char *effects;  /* comma-separated candidates (NULL: the whole library) */
 } rw_gap_opts;
-#define RW_GAP_OPTS_INIT {20.0, 5.0, 0.15, 0.03, 3, 8, 0}
+#define RW_GAP_OPTS_INIT {20.0, 5.0, 0.15, 0.03, 3, 8, 0, NULL}
 
 typedef struct {
     char channel[24];    /* channel type, e.g. "gauge_dyn_mm" */

@@ -45,7 +45,7 @@ static int on_output(const dyn_sim_sample *smp, const dyn_sim_patch *p, size_t n
 /* attempt 0: the case's solver settings; 1: more Newton iterations per step; 2: also rtol / 5 (as the
  * campaign's retries: a fitted parameter can drive the run into a stiffer regime) */
 static int simulate_once(const char *case_path, const rw_gap_on *on, size_t n_on, const rw_channel *ch, size_t nch,
-                         rw_gap_trace *out, int attempt)
+                         dyn_table_cache *cache, rw_gap_trace *out, int attempt)
 {
     memset(out, 0, sizeof *out);
     out->nch = nch;
@@ -60,6 +60,7 @@ static int simulate_once(const char *case_path, const rw_gap_on *on, size_t n_on
     dyn_sim *sim = NULL;
     c->options.record_samples = 0; /* the callback keeps what it needs */
     c->options.record_patches = 0;
+    c->options.table_cache = cache;
     if (attempt >= 1) c->options.max_nonlin_iters = 6;
     if (attempt >= 2) c->options.rtol /= 5;
     if (!rc) rc = dyn_sim_create(&sim, &c->vehicle, &c->track, &c->options);
@@ -73,11 +74,11 @@ static int simulate_once(const char *case_path, const rw_gap_on *on, size_t n_on
 }
 
 int rw_gap_simulate(const char *case_path, const rw_gap_on *on, size_t n_on, const rw_channel *ch, size_t nch,
-                    rw_gap_trace *out)
+                    dyn_table_cache *cache, rw_gap_trace *out)
 {
     int rc = DYN_ENUMERIC;
     for (int attempt = 0; attempt < 3 && rc == DYN_ENUMERIC; attempt++)
-        rc = simulate_once(case_path, on, n_on, ch, nch, out, attempt);
+        rc = simulate_once(case_path, on, n_on, ch, nch, cache, out, attempt);
     return rc;
 }
 

@@ -24,10 +24,10 @@ typedef struct {
 } rw_gap_trace;
 
 /* Loads case_path, applies the effects, runs the dynamics and samples the channels at every output.
- * Errors: DYN_EINPUT (case, effect not applicable), DYN_ENUMERIC (solver; message names time and
+ * cache (may be NULL) shares contact tables between the runs of one diagnosis. Errors: DYN_EINPUT (case, effect not applicable), DYN_ENUMERIC (solver; message names time and
  * position). */
 int rw_gap_simulate(const char *case_path, const rw_gap_on *on, size_t n_on, const rw_channel *ch, size_t nch,
-                    rw_gap_trace *out);
+                    dyn_table_cache *cache, rw_gap_trace *out);
 void rw_gap_trace_free(rw_gap_trace *t);
 /* Channel j linearly interpolated at carbody position s; NaN outside the run. *hint speeds up
  * monotone queries (start with 0). */

@@ -308,6 +308,45 @@ ex_report() {
         && ok || bad "report.html: no summary table or inline SVG, or a script"
 }
 
+GAP_CASE="$SRC/tests/data/gap/loco-r183-short.yaml"
+ex_gap_list_effects() {
+    run gle "$RAILWEAR" gap --list-effects --json || return
+    pycheck "gap --list-effects --json" "$tmp/gle.out" <<'PY'
+import json, sys
+e = json.load(open(sys.argv[1]))['effects']
+assert len(e) >= 9 and all(p['min'] < p['max'] for x in e for p in x['params']), e
+PY
+}
+
+ex_gap_synth() {
+    run gs "$RAILWEAR" gap synth --case "$GAP_CASE" --effect gauge_offset=3 --seed 2 --noise 0.01 --out "$tmp/gap.csv" \
+        || return
+    pycheck "gap synth output" "$tmp/gap.csv" <<'PY'
+import sys
+lines = open(sys.argv[1]).read().splitlines()
+assert lines[0] == '# railwear-measured 1' and 'gauge' not in ' '.join(l for l in lines if l.startswith('#'))
+hdr = [l for l in lines if not l.startswith('#')][0].split(',')
+assert hdr[0] == 's_m' and len(hdr) == 49, hdr[:3]
+PY
+}
+
+ex_gap_measured() {
+    [ -s "$tmp/gap.csv" ] || "$RAILWEAR" gap synth --case "$GAP_CASE" --effect gauge_offset=3 --seed 2 --noise 0.01 \
+        --out "$tmp/gap.csv" > /dev/null
+    run gm "$RAILWEAR" gap --measured "$tmp/gap.csv" --case "$GAP_CASE" --out "$tmp/gapd" --json --threads 2 \
+        --effects gauge_offset,traction || return
+    nonempty "gap" "$tmp/gapd/summary.json" "$tmp/gapd/traces.csv.gz" "$tmp/gapd/gap.svg"
+    pycheck "gap diagnosis of a 3 mm gauge offset" "$tmp/gm.out" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+top = s['ranking'][0]
+assert s['significant'] and top['effect'] == 'gauge_offset', top
+assert abs(top['params']['offset_mm'] - 3) < 0.5, top['params']
+for k in ('where', 'where_by_zone', 'where_by_channel', 'alignment'):
+    assert k in s, k
+PY
+}
+
 # ---- every documented form has an example, and every example a documented form -----------------
 fn_of() { echo "ex_$(echo "$1" | sed 's/--//g; s/[^A-Za-z0-9]\{1,\}/_/g')"; }
 while IFS=$'\t' read -r form words tok opts; do
