@@ -149,6 +149,13 @@ static int cmd_synth(int argc, char **argv)
     char names[RW_MEASURED_MAX_COLS][32];
     const char *cols[RW_MEASURED_MAX_COLS];
     for (size_t j = 0; j < nch; j++) rw_channel_name(&ch[j], names[j], sizeof names[j]), cols[j] = names[j];
+    /* rows at the case's output interval, from the filtered 0.1 m samples */
+    size_t stride = (size_t)fmax(1.0, floor(t.case_ds_m / RW_GAP_SAMPLE_M + 0.5)), nrow = (t.n + stride - 1) / stride;
+    for (size_t i = 0, k = 0; i < t.n; i += stride, k++) {
+        t.s[k] = t.s[i];
+        memmove(t.v + k * nch, t.v + i * nch, nch * sizeof *t.v);
+    }
+    t.n = nrow;
     rw_measured *m = NULL;
     if ((rc = rw_measured_create(&m, "s_m", cols, nch, t.n))) {
         rw_gap_trace_free(&t);

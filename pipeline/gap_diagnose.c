@@ -164,6 +164,7 @@ static int fit_candidate(const fit_ctx *f, rw_gap_candidate *c, int max_iter, do
         train_vector(f, model, fp[0]);
         double cs = 0;
         for (size_t k = 0; k < ntr; k++) cs += fp[0][k] * fp[0][k];
+        if (getenv("RW_GAP_DEBUG")) fprintf(stderr, "gap fit %s: start u %.4f cost %.6g\n", e->name, us[0], cs);
         if (cs < cost) {
             cost = cs;
             memcpy(u, us, sizeof us);
@@ -249,6 +250,9 @@ static int fit_candidate(const fit_ctx *f, rw_gap_candidate *c, int max_iter, do
             train_vector(f, model, tv);
             double cn = 0;
             for (size_t k = 0; k < ntr; k++) cn += tv[k] * tv[k];
+            if (getenv("RW_GAP_DEBUG"))
+                fprintf(stderr, "gap fit %s: it %d try %d u %.4f -> %.4f, cost %.6g -> %.6g (lambda %.3g)\n", e->name, it,
+                        tries, u[0], un[0], cost, cn, lambda);
             /* Broyden update of d model / du along the step (dm = fv - tv) */
             for (size_t k = 0; k < ntr; k++) {
                 double pred = 0;
@@ -326,9 +330,12 @@ static int where_decompose(rw_gap_result *r, const char *case_path, const double
     }
     size_t cap = 64, ng = 0;
     rw_gap_where *g = calloc(cap, sizeof *g);
-    double *sum = calloc(cap, sizeof *sum), *sum2 = calloc(cap, sizeof *sum2), *sumu = calloc(cap, sizeof *sumu);
+    /* sum and count per group and wheel side (index 0 left or wheelset channel, 1 right): the bias is
+     * taken per channel, so that opposite biases of the two wheels (a load shift) do not cancel */
+    double (*sum)[2] = calloc(cap, sizeof *sum), *sum2 = calloc(cap, sizeof *sum2), *sumu = calloc(cap, sizeof *sumu);
+    size_t (*cnt)[2] = calloc(cap, sizeof *cnt);
     double total = 0;
-    if (!g || !sum || !sum2 || !sumu) rc = DYN_ENOMEM;
+    if (!g || !sum || !sum2 || !sumu || !cnt) rc = DYN_ENOMEM;
     for (size_t i = 0; i < r->n_rows && !rc; i++)
         for (size_t j = 0; j < r->nch && !rc; j++) {
             size_t k = i * r->nch + j;
@@ -350,7 +357,9 @@ static int where_decompose(rw_gap_result *r, const char *case_path, const double
                     void *b2 = realloc(sum2, cap * sizeof *sum2), *b3 = realloc(sumu, cap * sizeof *sumu);
                     if (b2) sum2 = b2;
                     if (b3) sumu = b3;
-                    if (!a || !b1 || !b2 || !b3) {
+                    void *b4 = realloc(cnt, cap * sizeof *cnt);
+                    if (b4) cnt = b4;
+                    if (!a || !b1 || !b2 || !b3 || !b4) {
                         rc = DYN_ENOMEM;
                         break;
                     }
@@ -359,17 +368,22 @@ static int where_decompose(rw_gap_result *r, const char *case_path, const double
                 snprintf(g[ng].channel, sizeof g[ng].channel, "%s", type);
                 snprintf(g[ng].zone, sizeof g[ng].zone, "%s", zone);
                 g[ng].wheelset = ch->ws;
-                sum[ng] = sum2[ng] = sumu[ng] = 0;
+                sum[ng][0] = sum[ng][1] = sum2[ng] = sumu[ng] = 0;
+                cnt[ng][0] = cnt[ng][1] = 0;
                 ng++;
             }
             double e = (m - b) / r->scale[j];
-            sum[q] += e, sum2[q] += e * e, sumu[q] += (m - b) * (m - b);
+            int sd = ch->side > 0;
+            sum[q][sd] += e, cnt[q][sd]++, sum2[q] += e * e, sumu[q] += (m - b) * (m - b);
             g[q].n++;
             total += e * e;
         }
     for (size_t q = 0; q < ng && !rc; q++) {
         g[q].share = total > 0 ? sum2[q] / total : 0;
-        g[q].bias_share = sum2[q] > 0 ? sum[q] * sum[q] / (double)g[q].n / sum2[q] : 0;
+        double bias = 0;
+        for (int sd = 0; sd < 2; sd++)
+            if (cnt[q][sd]) bias += sum[q][sd] * sum[q][sd] / (double)cnt[q][sd];
+        g[q].bias_share = sum2[q] > 0 ? bias / sum2[q] : 0;
         g[q].rms = sqrt(sumu[q] / (double)g[q].n);
     }
     /* largest share first (insertion sort: tens of groups) */
@@ -378,7 +392,7 @@ static int where_decompose(rw_gap_result *r, const char *case_path, const double
             rw_gap_where t = g[b];
             g[b] = g[b - 1], g[b - 1] = t;
         }
-    free(sum), free(sum2), free(sumu);
+    free(sum), free(sum2), free(sumu), free(cnt);
     dyn_track_model_free(tm);
     rw_case_free(c);
     if (rc) {

@@ -42,6 +42,31 @@ static int on_output(const dyn_sim_sample *smp, const dyn_sim_patch *p, size_t n
     return 0;
 }
 
+/* Centred moving average over RW_GAP_FILTER_M (fewer samples at the ends), in place. */
+static int lowpass(rw_gap_trace *t)
+{
+    size_t n = t->n, nch = t->nch;
+    double *acc = malloc((n + 1) * sizeof *acc), *out = malloc((n * nch > 0 ? n * nch : 1) * sizeof *out);
+    if (!acc || !out) {
+        free(acc), free(out);
+        return DYN_ENOMEM;
+    }
+    for (size_t j = 0; j < nch; j++) {
+        acc[0] = 0;
+        for (size_t i = 0; i < n; i++) acc[i + 1] = acc[i] + t->v[i * nch + j];
+        size_t a = 0, b = 0; /* window [a, b) */
+        for (size_t i = 0; i < n; i++) {
+            while (a < i && t->s[a] < t->s[i] - 0.5 * RW_GAP_FILTER_M) a++;
+            if (b < i + 1) b = i + 1;
+            while (b < n && t->s[b] <= t->s[i] + 0.5 * RW_GAP_FILTER_M) b++;
+            out[i * nch + j] = (acc[b] - acc[a]) / (double)(b - a);
+        }
+    }
+    memcpy(t->v, out, n * nch * sizeof *out);
+    free(acc), free(out);
+    return 0;
+}
+
 /* attempt 0: the case's solver settings; 1: more Newton iterations per step; 2: also rtol / 5 (as the
  * campaign's retries: a fitted parameter can drive the run into a stiffer regime) */
 static int simulate_once(const char *case_path, const rw_gap_on *on, size_t n_on, const rw_channel *ch, size_t nch,
@@ -61,6 +86,9 @@ static int simulate_once(const char *case_path, const rw_gap_on *on, size_t n_on
     c->options.record_samples = 0; /* the callback keeps what it needs */
     c->options.record_patches = 0;
     c->options.table_cache = cache;
+    out->case_ds_m = isnan(c->options.dt_out_s) ? c->options.ds_out_m : c->options.dt_out_s * c->options.v_kmh / 3.6;
+    c->options.dt_out_s = NAN;
+    c->options.ds_out_m = RW_GAP_SAMPLE_M;
     if (attempt >= 1) c->options.max_nonlin_iters = 6;
     if (attempt >= 2) c->options.rtol /= 5;
     if (!rc) rc = dyn_sim_create(&sim, &c->vehicle, &c->track, &c->options);
@@ -69,6 +97,7 @@ static int simulate_once(const char *case_path, const rw_gap_on *on, size_t n_on
     if (!rc) rc = cc.rc;
     dyn_sim_free(sim);
     rw_case_free(c);
+    if (!rc) rc = lowpass(out);
     if (rc) rw_gap_trace_free(out);
     return rc;
 }

@@ -15,12 +15,19 @@ typedef struct {
 } rw_gap_on;
 
 /* Channel traces along the track: value j of sample i is v[i * nch + j]; s[i] is the carbody
- * position [m] (the measured files' axis). */
+ * position [m] (the measured files' axis). The run is sampled every RW_GAP_SAMPLE_M and every channel
+ * is low-pass filtered by a centred moving average over RW_GAP_FILTER_M, as a measuring system's
+ * anti-alias filter would: the wheel loads of a stiff track carry oscillations of 10-50 Hz (0.3-2 m at
+ * 60 km/h) whose sampled values jump with the smallest change of a parameter and would make the fit
+ * chase noise. case_ds_m is the case's own output interval (synth writes rows at that spacing). */
+#define RW_GAP_SAMPLE_M 0.1
+#define RW_GAP_FILTER_M 3.0
 typedef struct {
     size_t n, nch;
     double *s;
     double *v;
     double ws_offset_m[DYN_VEH_NWS]; /* wheelset position minus carbody position */
+    double case_ds_m;
 } rw_gap_trace;
 
 /* Loads case_path, applies the effects, runs the dynamics and samples the channels at every output.
