@@ -126,8 +126,29 @@ static size_t train_vector(const fit_ctx *f, const double *model, double *vec)
     return n;
 }
 
-/* Bounded Levenberg-Marquardt in the unit parameter box, forward-difference Jacobian. On return
- * best_model holds the model values at the solution. */
+/* Training cost of effect e at unit parameters u (INFINITY if the run fails; *rc set only for
+ * running out of memory); the packed training residual goes to vec, the model values to model. */
+static double eval_cost(const fit_ctx *f, const rw_gap_effect *e, const double *u, double *model, double *vec,
+                        size_t ntr, rw_gap_candidate *c, int *rc)
+{
+    int r = run_unit(f, e, u, model);
+    c->n_runs++;
+    if (getenv("RW_GAP_DEBUG")) fprintf(stderr, "gap fit %s: u %.4f%s\n", e->name, u[0], r ? " failed" : "");
+    if (r == DYN_ENOMEM) *rc = r;
+    if (r) {
+        snprintf(c->message, sizeof c->message, "%s", dyn_error_message());
+        return INFINITY;
+    }
+    train_vector(f, model, vec);
+    double cs = 0;
+    for (size_t k = 0; k < ntr; k++) cs += vec[k] * vec[k];
+    if (getenv("RW_GAP_DEBUG")) fprintf(stderr, "gap fit %s: u %.4f cost %.6g\n", e->name, u[0], cs);
+    return cs;
+}
+
+/* Fit of one candidate in the unit parameter box: a grid scan, then golden-section search (one
+ * parameter) or bounded Levenberg-Marquardt with a forward-difference Jacobian refreshed by Broyden
+ * updates (two). On return best_model holds the model values at the solution. */
 static int fit_candidate(const fit_ctx *f, rw_gap_candidate *c, int max_iter, double *best_model)
 {
     const rw_gap_effect *e = c->effect;
@@ -144,27 +165,22 @@ static int fit_candidate(const fit_ctx *f, rw_gap_candidate *c, int max_iter, do
         goto done;
     }
     double u[RW_GAP_MAX_PARAMS], J[RW_GAP_MAX_PARAMS][RW_GAP_MAX_PARAMS] = {{0}};
-    /* start from the best of three points along the box diagonal through the probe (a run that fails,
-     * e.g. a solver failure at an extreme value, counts as infinitely bad) */
+    /* Global stage: a grid over the unit box (10 points for one parameter, 4 x 4 for two) and the
+     * probe. The runs' response to a parameter is not smooth everywhere: a wheelset that switches
+     * between flange and tread contact makes the residual jump, so a local method alone can stall
+     * far from the answer. A run that fails (solver) counts as infinitely bad. */
     double cost = INFINITY;
-    const double starts[3] = {-1.0, 0.12, 0.88};
-    for (int st = 0; st < 3; st++) {
+    int ng = np == 1 ? 10 : 4, npts = (np == 1 ? ng : ng * ng) + 1;
+    for (int st = 0; st < npts; st++) {
         double us[RW_GAP_MAX_PARAMS];
-        for (int p = 0; p < np; p++) us[p] = st == 0 ? rw_gap_param_to_unit(&e->p[p], e->p[p].probe) : starts[st];
-        int rcs = run_unit(f, e, us, model);
-        c->n_runs++;
-        if (rcs == DYN_ENOMEM) {
-            rc = rcs;
-            goto done;
+        if (st == npts - 1)
+            for (int p = 0; p < np; p++) us[p] = rw_gap_param_to_unit(&e->p[p], e->p[p].probe);
+        else {
+            us[0] = (st % ng + 0.5) / ng;
+            if (np == 2) us[1] = (st / ng + 0.5) / ng;
         }
-        if (rcs) {
-            snprintf(c->message, sizeof c->message, "%s", dyn_error_message());
-            continue;
-        }
-        train_vector(f, model, fp[0]);
-        double cs = 0;
-        for (size_t k = 0; k < ntr; k++) cs += fp[0][k] * fp[0][k];
-        if (getenv("RW_GAP_DEBUG")) fprintf(stderr, "gap fit %s: start u %.4f cost %.6g\n", e->name, us[0], cs);
+        double cs = eval_cost(f, e, us, model, fp[0], ntr, c, &rc);
+        if (rc) goto done;
         if (cs < cost) {
             cost = cs;
             memcpy(u, us, sizeof us);
@@ -177,6 +193,43 @@ static int fit_candidate(const fit_ctx *f, rw_gap_candidate *c, int max_iter, do
         goto done;
     }
     c->message[0] = '\0';
+    /* one parameter: golden-section search in the grid cells either side of the best point */
+    if (np == 1) {
+        double lo = fmax(0.0, u[0] - 1.0 / ng), hi = fmin(1.0, u[0] + 1.0 / ng), g = 0.5 * (sqrt(5.0) - 1.0);
+        double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
+        double c1 = eval_cost(f, e, &x1, model, fp[0], ntr, c, &rc);
+        if (!rc && c1 < cost) cost = c1, u[0] = x1, memcpy(fv, fp[0], ntr * sizeof *fv), memcpy(best_model, model, nv * sizeof *model);
+        double c2 = rc ? INFINITY : eval_cost(f, e, &x2, model, fp[0], ntr, c, &rc);
+        if (!rc && c2 < cost) cost = c2, u[0] = x2, memcpy(fv, fp[0], ntr * sizeof *fv), memcpy(best_model, model, nv * sizeof *model);
+        for (int it = 0; it < 6 && !rc; it++) {
+            if (c1 <= c2) {
+                hi = x2, x2 = x1, c2 = c1, x1 = hi - g * (hi - lo);
+                c1 = eval_cost(f, e, &x1, model, fp[0], ntr, c, &rc);
+                if (!rc && c1 < cost) cost = c1, u[0] = x1, memcpy(fv, fp[0], ntr * sizeof *fv), memcpy(best_model, model, nv * sizeof *model);
+            } else {
+                lo = x1, x1 = x2, c1 = c2, x2 = lo + g * (hi - lo);
+                c2 = eval_cost(f, e, &x2, model, fp[0], ntr, c, &rc);
+                if (!rc && c2 < cost) cost = c2, u[0] = x2, memcpy(fv, fp[0], ntr * sizeof *fv), memcpy(best_model, model, nv * sizeof *model);
+            }
+        }
+        if (rc) goto done;
+        max_iter = 0; /* no local iterations; a central difference gives the formal uncertainty */
+        double h = 0.01, um = fmax(0.0, u[0] - h), up = fmin(1.0, u[0] + h);
+        double *fm = malloc((ntr ? ntr : 1) * sizeof *fm);
+        if (!fm) {
+            rc = DYN_ENOMEM;
+            goto done;
+        }
+        double cm = eval_cost(f, e, &um, model, fm, ntr, c, &rc);
+        double cp = rc ? INFINITY : eval_cost(f, e, &up, model, fp[0], ntr, c, &rc);
+        if (!rc && isfinite(cm) && isfinite(cp) && up > um)
+            for (size_t k = 0; k < ntr; k++) {
+                double d = (fm[k] - fp[0][k]) / (up - um); /* d model / du */
+                J[0][0] += d * d;
+            }
+        free(fm);
+        if (rc) goto done;
+    }
     double lambda = 1e-2;
     double *tv = malloc((ntr ? ntr : 1) * sizeof *tv);
     if (!tv) {

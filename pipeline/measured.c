@@ -311,7 +311,7 @@ int rw_measured_write(const rw_measured *m, const char *path)
             free(b.p);
             return dyn_error_set(DYN_ENUMERIC, path, 0, "row %zu: non-finite %s refused", i + 1, m->axis);
         }
-        put(&b, "%.10g", m->x[i]);
+        put(&b, "%.17g", m->x[i]); /* round-trips exactly */
         for (size_t j = 0; j < m->n_cols; j++) {
             double v = m->v[i * m->n_cols + j];
             if (isinf(v)) {
@@ -319,7 +319,7 @@ int rw_measured_write(const rw_measured *m, const char *path)
                 return dyn_error_set(DYN_ENUMERIC, path, 0, "row %zu: infinite %s refused", i + 1, m->col[j]);
             }
             if (isnan(v)) put(&b, ",");
-            else put(&b, ",%.8g", v);
+            else put(&b, ",%.17g", v);
         }
         put(&b, "\n");
     }
