@@ -23,7 +23,8 @@ static dyn_track_section *own_sections(rw_case *c)
 }
 
 /* rail roll and lateral flexibility: the flexible track of PHYSICS.md §9 with the given pad torsional
- * stiffness (studied 100..400 kN m/rad; 50 allows a worn fastening [U]) */
+ * stiffness, bounded by the studied 100..400 kN m/rad (softer pads, 60-80 kN m/rad, let the 75 kN
+ * locomotive on R 183 m roll the rail until its wheel leaves the contact table) */
 static int apply_rail_roll(rw_case *c, const double *v)
 {
     c->track.flex.enabled = 1;
@@ -149,7 +150,7 @@ static int apply_irregularity(rw_case *c, const double *v)
 
 const rw_gap_effect rw_gap_effects[] = {
     {"rail_roll", "rail roll and lateral flexibility (flexible track, pad torsional stiffness)", 1,
-     {{"pad_k_roll_kNm_per_rad", 50.0, 400.0, 150.0, 1}}, apply_rail_roll},
+     {{"pad_k_roll_kNm_per_rad", 100.0, 400.0, 150.0, 1}}, apply_rail_roll},
     {"gauge_offset", "nominal gauge differs from the design value", 1, {{"offset_mm", -4.0, 8.0, 3.0, 0}},
      apply_gauge_offset},
     {"friction", "friction level on the day, tread and flange", 2,
