@@ -65,8 +65,11 @@ missing = sum(f == '' for r in rows for f in r[1:])
 assert missing > 0, 'no missing values'
 PY
 
-# diagnosis with rail roll withheld
-"$RAILWEAR" gap --measured "$tmp/rr.csv" --case "$case_short" --out "$tmp/diag" --json --threads 2 > "$tmp/diag.json" 2> "$tmp/err" \
+# diagnosis with rail roll withheld (full library; under the sanitizers, which make it several times
+# slower, three candidates are enough to exercise every code path)
+lib=()
+if grep -q __asan_init "$RAILWEAR" 2>/dev/null; then lib=(--effects rail_roll,gauge_offset,worn_rail,friction); fi
+"$RAILWEAR" gap --measured "$tmp/rr.csv" --case "$case_short" --out "$tmp/diag" --json --threads 2 "${lib[@]}" > "$tmp/diag.json" 2> "$tmp/err" \
   && ok || bad "diagnosis failed: $(cat "$tmp/err")"
 python3 - "$tmp/diag.json" "$tmp/diag" <<'PY' && ok || bad "diagnosis result: $(head -c 3000 "$tmp/diag.json")"
 import json, os, sys
