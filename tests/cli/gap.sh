@@ -66,7 +66,7 @@ assert missing > 0, 'no missing values'
 PY
 
 # diagnosis with rail roll withheld (full library; under the sanitizers, which make it several times
-# slower, three candidates are enough to exercise every code path)
+# slower, four candidates are enough to exercise every code path)
 lib=()
 if grep -q __asan_init "$RAILWEAR" 2>/dev/null; then lib=(--effects rail_roll,gauge_offset,worn_rail,friction); fi
 "$RAILWEAR" gap --measured "$tmp/rr.csv" --case "$case_short" --out "$tmp/diag" --json --threads 2 "${lib[@]}" > "$tmp/diag.json" 2> "$tmp/err" \
