@@ -8,6 +8,7 @@
  * again gives the same state (profiles bit for bit, rows byte for byte). A broken invariant is a crash
  * (__builtin_trap). Build and run: tools/fuzz.sh (see docs/reliability.md). */
 #include "checkpoint.h"
+#include "fuzz_tempfile.h"
 
 #include "dyn/error.h"
 
@@ -19,40 +20,6 @@
 #include <string.h>
 #include <unistd.h>
 #include <zlib.h>
-
-static char g_in[4096], g_out[4200];
-static int g_fd = -1;
-
-static void remove_temp(void)
-{
-    if (g_in[0]) unlink(g_in);
-    if (g_out[0]) unlink(g_out);
-}
-
-static void open_temp(void)
-{
-    const char *dir = getenv("TMPDIR");
-    if (!dir || !*dir) dir = "/tmp";
-    snprintf(g_in, sizeof g_in, "%s/fuzz_checkpoint_XXXXXX", dir);
-    g_fd = mkstemp(g_in);
-    if (g_fd < 0) {
-        perror("fuzz_checkpoint: mkstemp");
-        abort();
-    }
-    snprintf(g_out, sizeof g_out, "%s.rt", g_in);
-    atexit(remove_temp);
-}
-
-static void write_input(const uint8_t *data, size_t size)
-{
-    if (ftruncate(g_fd, 0) != 0) abort();
-    size_t done = 0;
-    while (done < size) {
-        ssize_t w = pwrite(g_fd, data + done, size - done, (off_t)done);
-        if (w <= 0) abort();
-        done += (size_t)w;
-    }
-}
 
 static int cleared(const rw_checkpoint *c)
 {
@@ -94,9 +61,9 @@ static void check_accepted(const rw_checkpoint *c)
 /* write back, read again, compare */
 static void round_trip(const rw_checkpoint *c)
 {
-    if (rw_checkpoint_write(g_out, c) != 0) __builtin_trap();
+    if (rw_checkpoint_write(fuzz_temp_out, c) != 0) __builtin_trap();
     rw_checkpoint d;
-    if (rw_checkpoint_read(g_out, &d) != 0) __builtin_trap();
+    if (rw_checkpoint_read(fuzz_temp_out, &d) != 0) __builtin_trap();
     if (d.mission_crc != c->mission_crc || d.step != c->step || d.distance_km != c->distance_km ||
         d.interval_found != c->interval_found || d.interval_km != c->interval_km || d.n_rails != c->n_rails ||
         d.n_rows != c->n_rows || strcmp(d.limiting_param, c->limiting_param) ||
@@ -112,10 +79,10 @@ static void round_trip(const rw_checkpoint *c)
 
 static void one(const uint8_t *data, size_t size)
 {
-    write_input(data, size);
+    const char *in = fuzz_temp_write("checkpoint", data, size);
     rw_checkpoint c;
     memset(&c, 0x5a, sizeof c); /* the reader must initialise everything itself */
-    int rc = rw_checkpoint_read(g_in, &c);
+    int rc = rw_checkpoint_read(in, &c);
     if (rc == 0) {
         check_accepted(&c);
         round_trip(&c);
@@ -128,7 +95,6 @@ static void one(const uint8_t *data, size_t size)
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
-    if (g_fd < 0) open_temp();
     one(data, size);
     /* the same body with a matching checksum line */
     size_t body = size;

@@ -5,6 +5,7 @@
  * channel names non-empty and distinct; written back with rw_measured_write and read again it gives
  * the same table bit for bit (%.17g). A broken invariant is a crash (__builtin_trap).
  * Build and run: tools/fuzz.sh (see docs/reliability.md). */
+#include "fuzz_tempfile.h"
 #include "measured.h"
 
 #include "dyn/error.h"
@@ -17,48 +18,13 @@
 #include <string.h>
 #include <unistd.h>
 
-static char g_in[4096], g_out[4200];
-static int g_fd = -1;
-
-static void remove_temp(void)
-{
-    if (g_in[0]) unlink(g_in);
-    if (g_out[0]) unlink(g_out);
-}
-
-static void open_temp(void)
-{
-    const char *dir = getenv("TMPDIR");
-    if (!dir || !*dir) dir = "/tmp";
-    snprintf(g_in, sizeof g_in, "%s/fuzz_measured_XXXXXX", dir);
-    g_fd = mkstemp(g_in);
-    if (g_fd < 0) {
-        perror("fuzz_measured: mkstemp");
-        abort();
-    }
-    snprintf(g_out, sizeof g_out, "%s.out", g_in);
-    atexit(remove_temp);
-}
-
-static void write_input(const uint8_t *data, size_t size)
-{
-    if (ftruncate(g_fd, 0) != 0) abort();
-    size_t done = 0;
-    while (done < size) {
-        ssize_t w = pwrite(g_fd, data + done, size - done, (off_t)done);
-        if (w <= 0) abort();
-        done += (size_t)w;
-    }
-}
-
 static int same_value(double a, double b) { return (isnan(a) && isnan(b)) || a == b; }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
-    if (g_fd < 0) open_temp();
-    write_input(data, size);
+    const char *in = fuzz_temp_write("measured", data, size);
     rw_measured *m = (rw_measured *)1; /* must be overwritten */
-    int rc = rw_measured_read(&m, g_in);
+    int rc = rw_measured_read(&m, in);
     if (rc) {
         if (rc >= 0 || m != NULL || !dyn_error_message()[0]) __builtin_trap();
         return 0;
@@ -75,9 +41,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         for (size_t k = 0; k < j; k++)
             if (!strcmp(m->col[j], m->col[k])) __builtin_trap();
     }
-    if (rw_measured_write(m, g_out)) __builtin_trap();
+    if (rw_measured_write(m, fuzz_temp_out)) __builtin_trap();
     rw_measured *b = NULL;
-    if (rw_measured_read(&b, g_out) || b->n_rows != m->n_rows || b->n_cols != m->n_cols || b->n_meta != m->n_meta)
+    if (rw_measured_read(&b, fuzz_temp_out) || b->n_rows != m->n_rows || b->n_cols != m->n_cols || b->n_meta != m->n_meta)
         __builtin_trap();
     for (size_t i = 0; i < m->n_rows; i++) {
         if (b->x[i] != m->x[i]) __builtin_trap();
