@@ -394,6 +394,7 @@ static int write_plot(const rw_gap_result *r, const char *base)
     free(y);
     if (!rc) rc = rw_figure_save(f, base);
     rw_figure_free(f);
+    rw_plot_release_caches(); /* fontconfig's caches, so that the run ends with nothing allocated */
     return rc;
 }
 
