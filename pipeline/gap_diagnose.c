@@ -581,7 +581,7 @@ int rw_gap_diagnose(const char *case_path, const rw_measured *m, const char *mpa
     }
     if ((rc = where_decompose(r, case_path, bt.ws_offset_m))) goto fail;
 
-    /* which: signatures of every effect at its probe */
+    /* which: signatures of every effect at its probe and on the other side */
     fit_ctx f = {case_path, r, use, r->base, cache};
     double sse_t0, sse_h0;
     size_t nt0, nh0;
@@ -611,18 +611,30 @@ int rw_gap_diagnose(const char *case_path, const rw_measured *m, const char *mpa
         memset(c, 0, sizeof *c);
         c->effect = eff;
         double *model = malloc(nv * sizeof *model);
-        double u[RW_GAP_MAX_PARAMS];
-        for (int p = 0; p < c->effect->np; p++) u[p] = rw_gap_param_to_unit(&c->effect->p[p], c->effect->p[p].probe);
-        int rce = model ? run_unit(&f, c->effect, u, model) : DYN_ENOMEM;
-        c->n_runs++;
-        if (rce) {
-            c->failed = 1;
-            snprintf(c->message, sizeof c->message, "%s", dyn_error_message());
-            if (rce == DYN_ENOMEM) {
-#pragma omp critical
-                err = rce;
+        /* two signatures: at the probe and on the other side of the box (1 - u, or 0.35 further when
+         * that is too close), because the response is not linear across the neutral value: raising
+         * the friction changes little where the contacts do not saturate, lowering it a lot */
+        for (int side = 0; side < 2; side++) {
+            double u[RW_GAP_MAX_PARAMS];
+            for (int p = 0; p < c->effect->np; p++) {
+                double up = rw_gap_param_to_unit(&c->effect->p[p], c->effect->p[p].probe), um = 1.0 - up;
+                if (fabs(um - up) < 0.3) um = up + (up < 0.5 ? 0.35 : -0.35);
+                u[p] = side ? um : up;
             }
-        } else {
+            int rce = model ? run_unit(&f, c->effect, u, model) : DYN_ENOMEM;
+            c->n_runs++;
+            if (rce) {
+                if (side == 0 || c->failed) {
+                    c->failed = 1;
+                    snprintf(c->message, sizeof c->message, "%s", dyn_error_message());
+                }
+                if (rce == DYN_ENOMEM) {
+#pragma omp critical
+                    err = rce;
+                }
+                continue;
+            }
+            c->failed = 0, c->message[0] = '\0';
             /* share of the training residual explained by a multiple of (model - base) */
             double jr = 0, jj = 0;
             for (size_t k = 0; k < nv; k++) {
@@ -631,7 +643,8 @@ int rw_gap_diagnose(const char *case_path, const rw_measured *m, const char *mpa
                 double d = (model[k] - r->base[k]) / r->scale[j], res = (r->meas[k] - r->base[k]) / r->scale[j];
                 jr += d * res, jj += d * d;
             }
-            c->signature = jj > 0 && sse_t0 > 0 ? jr * jr / (jj * sse_t0) : 0;
+            double sig = jj > 0 && sse_t0 > 0 ? jr * jr / (jj * sse_t0) : 0;
+            if (sig > c->signature) c->signature = sig;
         }
         free(model);
     }
