@@ -2,6 +2,7 @@
 #include "campaign.h"
 
 #include "checkpoint.h"
+#include "contact_geometry.h"
 #include "dyn/error.h"
 #include "dyn/profile_io.h"
 #include "output_files.h"
@@ -296,6 +297,26 @@ static int write_step_profiles(const char *dir, int step, const profiles_t *pr, 
     return 0;
 }
 
+/* Contact geometry and conicity of the leading wheelset, new and as worn at this step, on new rails
+ * (the report's contact plots; rewritten after every step). */
+static int write_contact_geometry(const char *dir, int step, double km, const profiles_t *pr, const rw_mission *m)
+{
+    dyn_profile *rail = NULL;
+    if (!m->rail0) return 0;
+    int rc = rw_mounted_rail(m->rail0, m->incline_rad, &rail);
+    if (rc) return rc;
+    char label[64], gpath[4400], cpath[4400];
+    snprintf(label, sizeof label, "step %d (%.0f km)", step, km);
+    rw_geometry_set sets[2] = {{"new", {m->wheel0[0][0], m->wheel0[0][1]}, {rail, rail}},
+                               {label, {pr->wheel[0][0], pr->wheel[0][1]}, {rail, rail}}};
+    dyn_track_geom g = rw_vehicle_track_geom(&m->vehicle, m->gauge_mm);
+    snprintf(gpath, sizeof gpath, "%s/contact_geometry.csv", dir);
+    snprintf(cpath, sizeof cpath, "%s/conicity.csv", dir);
+    rc = rw_contact_geometry_write(gpath, cpath, sets, step > 0 ? 2 : 1, &g);
+    dyn_profile_free(rail);
+    return rc;
+}
+
 /* Why the step loop of rw_campaign_run ends (same conditions, same order). */
 static const char *stop_reason(const rw_mission *m, const rw_checkpoint *ck, double total_km)
 {
@@ -398,10 +419,58 @@ static int run_step_cases(const rw_mission *m, const rw_campaign_opts *o, int st
     return 0;
 }
 
+/* The wear-rate distributions of a step by curve class, as the cases produced them (before the
+ * smoothing of the update): for each wheel and class the depth per km of the campaign's running that
+ * the class's cases contributed (their shares included, so a wheel's classes add up to its total);
+ * for each rail, its own class's cases. Non-zero cells only, at the cell centre's arc length s and
+ * position (y, z) on the profile the step started from. */
+static int write_wear_rates(const char *path, const rw_mission *m, const profiles_t *pr, const case_result *res)
+{
+    static const char *const cols[] = {"profile", "class", "s_mm", "y_mm", "z_mm", "rate_mm_per_km"};
+    rw_csvgz *w = NULL;
+    int rc = rw_csvgz_open(&w, path, cols, sizeof cols / sizeof cols[0]);
+    size_t ngroups = m->is_route ? 1 : m->n_classes;
+    for (int t = 0; rc == 0 && t < 2 * DYN_VEH_NWS + (int)pr->n_rails; t++) {
+        int is_wheel = t < 2 * DYN_VEH_NWS;
+        size_t ri = is_wheel ? 0 : (size_t)(t - 2 * DYN_VEH_NWS);
+        const dyn_profile *p = is_wheel ? pr->wheel[t / 2][t % 2] : pr->rail[ri];
+        char name[96];
+        if (is_wheel) wheel_name(t / 2, t % 2, name, sizeof name);
+        else snprintf(name, sizeof name, "%s_%s", m->classes[ri / 2].name, ri % 2 ? "inner" : "outer");
+        for (size_t g = 0; rc == 0 && g < ngroups; g++) {
+            if (!is_wheel && g != ri / 2) continue;
+            wear_dist *sum = NULL;
+            rc = wear_dist_create(&sum, p, DIST_DS_MM);
+            for (size_t i = 0; rc == 0 && i < m->n_cases; i++) {
+                if (!m->is_route && m->cases[i].cls != (int)g) continue;
+                const wear_dist *d = is_wheel ? res[i].wheel[t / 2][t % 2] : res[i].rail[ri % 2];
+                if (d) rc = wear_dist_axpy(sum, 1.0, d);
+            }
+            const double *v = rc == 0 ? wear_dist_depth_const(sum) : NULL;
+            for (size_t c = 0; rc == 0 && c < wear_dist_size(sum); c++) {
+                if (!(v[c] > 0)) continue;
+                dyn_profile_point pt;
+                double sc = wear_dist_s(sum, c);
+                rc = dyn_profile_eval(p, sc, &pt);
+                if (rc == 0) rc = rw_csvgz_str(w, name);
+                if (rc == 0) rc = rw_csvgz_str(w, m->is_route ? "route" : m->classes[g].name);
+                if (rc == 0) rc = rw_csvgz_num(w, sc);
+                if (rc == 0) rc = rw_csvgz_num(w, pt.y);
+                if (rc == 0) rc = rw_csvgz_num(w, pt.z);
+                if (rc == 0) rc = rw_csvgz_num(w, v[c]);
+                if (rc == 0) rc = rw_csvgz_end_row(w);
+            }
+            wear_dist_free(sum);
+        }
+    }
+    int crc = rw_csvgz_close(w, rc == 0);
+    return rc ? rc : crc;
+}
+
 /* One wear step: returns 0 and fills the new profiles, the step length and what limited it. */
 static int wear_step(const rw_mission *m, const rw_campaign_opts *o, int step, const profiles_t *pr,
                      const wear_law *law, double remaining_km, profiles_t *next, double *step_km, const char **by,
-                     double depth[DYN_VEH_NWS][2])
+                     double depth[DYN_VEH_NWS][2], const char *rates_path)
 {
     size_t n = m->n_cases;
     case_result *res = calloc(n, sizeof *res);
@@ -458,6 +527,7 @@ static int wear_step(const rw_mission *m, const rw_campaign_opts *o, int step, c
         if (m->freeze_rails) rc = dyn_profile_copy(&next->rail[i], pr->rail[i]);
         else rc = wear_profile_update(&next->rail[i], pr->rail[i], rd[i], *step_km, &uo, NULL);
     }
+    if (rc == 0 && rates_path) rc = write_wear_rates(rates_path, m, pr, res);
     for (int k = 0; k < DYN_VEH_NWS; k++)
         for (int s = 0; s < 2; s++) wear_dist_free(wd[k][s]);
     for (size_t i = 0; i < pr->n_rails; i++) wear_dist_free(rd[i]);
@@ -543,6 +613,7 @@ int rw_campaign_run(const rw_mission *m, const rw_campaign_opts *o, rw_campaign_
         rc = history_row(m, &cur, 0, 0.0, 0.0, "start", wprev, zero_depth, row, sizeof row);
         if (rc == 0) rc = rw_checkpoint_add_row(&ck, row);
         if (rc == 0) rc = write_step_profiles(o->out_dir, 0, &cur, m);
+        if (rc == 0) rc = write_contact_geometry(o->out_dir, 0, 0.0, &cur, m);
         if (rc == 0) rc = write_history(hist_path, header, &ck);
     }
     while (rc == 0 && ck.distance_km < total_km * (1 - 1e-12) && ck.step < m->max_steps &&
@@ -550,7 +621,10 @@ int rw_campaign_run(const rw_mission *m, const rw_campaign_opts *o, rw_campaign_
         profiles_t next = {0};
         double step_km = 0, depth[DYN_VEH_NWS][2];
         const char *by = "";
-        rc = wear_step(m, o, ck.step + 1, &cur, law, total_km - ck.distance_km, &next, &step_km, &by, depth);
+        char rates_path[4400];
+        snprintf(rates_path, sizeof rates_path, "%s/step%04d_wear_rates.csv.gz", prof_dir, ck.step + 1);
+        rc = wear_step(m, o, ck.step + 1, &cur, law, total_km - ck.distance_km, &next, &step_km, &by, depth,
+                       o->mpi_rank == 0 ? rates_path : NULL);
         wear_wheel_params wnow[DYN_VEH_NWS][2];
         if (rc == 0) rc = measure_wheels(&next, wnow);
         if (rc) {
@@ -589,6 +663,7 @@ int rw_campaign_run(const rw_mission *m, const rw_campaign_opts *o, rw_campaign_
         if (rc == 0 && o->mpi_rank == 0) {
             /* profiles, history, then the checkpoint that makes the step count as finished */
             rc = write_step_profiles(o->out_dir, ck.step, &cur, m);
+            if (rc == 0) rc = write_contact_geometry(o->out_dir, ck.step, ck.distance_km, &cur, m);
             if (rc == 0) rc = write_history(hist_path, header, &ck);
             for (int k = 0; rc == 0 && k < DYN_VEH_NWS; k++)
                 for (int s = 0; s < 2; s++) ck.wheel[k][s] = cur.wheel[k][s];
@@ -633,7 +708,15 @@ int rw_campaign_run(const rw_mission *m, const rw_campaign_opts *o, rw_campaign_
             snprintf(p, sizeof p, "%s/step0000_%s_%s.prr", cmd, m->classes[i / 2].name, i % 2 ? "inner" : "outer");
             remove(p);
         }
+        snprintf(cmd + strlen(cmd), sizeof cmd - strlen(cmd), "/step0001_wear_rates.csv.gz");
+        remove(cmd);
+        snprintf(cmd, sizeof cmd, "%s/profiles", o->out_dir);
         remove(hist_path);
+        snprintf(cmd, sizeof cmd, "%s/contact_geometry.csv", o->out_dir);
+        remove(cmd);
+        snprintf(cmd, sizeof cmd, "%s/conicity.csv", o->out_dir);
+        remove(cmd);
+        snprintf(cmd, sizeof cmd, "%s/profiles", o->out_dir);
         rmdir(cmd);
         rmdir(o->out_dir);
     }

@@ -5,6 +5,7 @@
  * function allows (EN 15302 reports tanγe vs amplitude; 0.5 mm steps cover its 1..max range).
  * The profile mode needs Δr(y) from the contact geometry: see dr_from_profiles() below. */
 #include "cli.h"
+#include "contact_geometry.h"
 
 #include "dyn/conicity.h"
 #include "dyn/contact_table.h"
@@ -43,22 +44,10 @@ static int dr_from_profiles(const profile_geometry *pg, dyn_drfun **out, double 
     int ec = rw_geometry_build(CMD, &ga, &geo);
     if (ec) return DR_REPORTED;
     dyn_contact_table *t = NULL;
+    double *y = NULL, *dr = NULL;
+    size_t n = 0;
     int rc = dyn_contact_table_build(&t, geo, -DR_Y_MAX_MM, DR_Y_MAX_MM, 0.1, 0.0, 1.0, pg->mode);
-    size_t n = (size_t)lround(2 * DR_Y_MAX_MM / DR_SAMPLE_MM) + 1;
-    double *y = malloc(n * sizeof *y), *dr = malloc(n * sizeof *dr);
-    if (rc == 0 && (!y || !dr)) rc = dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
-    for (size_t i = 0; rc == 0 && i < n; i++) {
-        dyn_contact_row row;
-        y[i] = -DR_Y_MAX_MM + (double)i * DR_SAMPLE_MM;
-        if (i + 1 == n) y[i] = DR_Y_MAX_MM;
-        rc = dyn_contact_table_eval(t, y[i], &row);
-        dr[i] = row.dr_mm;
-        if (rc == 0 && fabs(y[i]) < 0.5 * DR_SAMPLE_MM) {
-            const dyn_contact_point *l = &row.side[0].pt[row.side[0].primary];
-            const dyn_contact_point *r = &row.side[1].pt[row.side[1].primary];
-            *e_mm = 0.5 * (r->y_track - l->y_track);
-        }
-    }
+    if (rc == 0) rc = rw_dr_sample(t, DR_Y_MAX_MM, DR_SAMPLE_MM, &y, &dr, &n, e_mm);
     if (rc == 0) rc = dyn_drfun_create(out, y, dr, n, "profiles");
     free(y), free(dr);
     dyn_contact_table_free(t);

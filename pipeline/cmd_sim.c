@@ -2,6 +2,7 @@
  * One dynamics run of a case (pipeline/inputs.h); writes DIR/timeseries.csv.gz, DIR/contacts.csv.gz
  * and DIR/summary.json atomically (the directory appears complete or not at all). */
 #include "cli.h"
+#include "contact_geometry.h"
 #include "inputs.h"
 #include "output_files.h"
 
@@ -36,7 +37,8 @@ static const char help[] =
     "  --distance M    run only this distance [m] from the start (shortens a case, e.g. in tests)\n"
     "exit: 0 ok, 1 runtime failure (solver), 2 bad input (message names file and line)\n";
 
-static const char *const outputs[] = {"timeseries.csv.gz", "contacts.csv.gz", "summary.json", NULL};
+static const char *const outputs[] = {"timeseries.csv.gz", "contacts.csv.gz", "summary.json", "contact_geometry.csv",
+                                      "conicity.csv", NULL};
 static const char *const side_name[2] = {"left", "right"};
 static const char *const side_tag[2] = {"L", "R"};
 
@@ -297,6 +299,34 @@ static void solver_hint(const char *msg, const rw_case *c)
                 c->options.rtol);
 }
 
+/* Contact geometry and conicity of the leading wheelset on the track's default rails (the report's
+ * contact plots). */
+static int write_contact_geometry(const rw_case *c, rw_outdir *od)
+{
+    const dyn_track *t = &c->track;
+    if (t->n_rail_profiles == 0) return 0;
+    dyn_profile *rail[2] = {NULL, NULL};
+    int rc = 0;
+    for (int s = 0; rc == 0 && s < 2; s++) {
+        int k = t->default_rail[s];
+        if (k < 0 || (size_t)k >= t->n_rail_profiles) k = 0;
+        rc = rw_mounted_rail(t->rail_profiles[k], t->inclination_rad, &rail[s]);
+    }
+    const dyn_vehicle *v = &c->vehicle;
+    rw_geometry_set set = {"leading wheelset",
+                           {v->wheel_profile[0][0] ? v->wheel_profile[0][0] : v->wheel_default,
+                            v->wheel_profile[0][1] ? v->wheel_profile[0][1] : v->wheel_default},
+                           {rail[0], rail[1]}};
+    dyn_track_geom g = rw_vehicle_track_geom(&c->vehicle, t->gauge_mm);
+    char gpath[4400];
+    if (rc == 0) {
+        snprintf(gpath, sizeof gpath, "%s", rw_outdir_path(od, "contact_geometry.csv"));
+        rc = rw_contact_geometry_write(gpath, rw_outdir_path(od, "conicity.csv"), &set, 1, &g);
+    }
+    dyn_profile_free(rail[0]), dyn_profile_free(rail[1]);
+    return rc;
+}
+
 static int run_case(rw_case *c, const char *out_dir, int json)
 {
     dyn_sim *sim = NULL;
@@ -332,7 +362,8 @@ static int run_case(rw_case *c, const char *out_dir, int json)
     if (!rc) rc = rw_json_create(&j);
     if (!rc) {
         build_summary(j, c, &r, dyn_sim_get_summary(sim));
-        rc = rw_json_write_file(j, rw_outdir_path(od, "summary.json"), 0); /* names the file on a refusal */
+        rc = write_contact_geometry(c, od);
+        if (!rc) rc = rw_json_write_file(j, rw_outdir_path(od, "summary.json"), 0); /* names the file on a refusal */
     }
     size_t len = 0;
     const char *text = j ? rw_json_text(j, &len) : "";

@@ -17,9 +17,10 @@
 #include <sys/stat.h>
 #include <zlib.h>
 
-/* One row per run kind: adding `gap` means one detect and one build function here. */
+/* One row per run kind (a new kind is one detect and one build function here). */
 static const rw_report_kind kinds[] = {
     {"campaign", rw_report_detect_campaign, rw_report_build_campaign},
+    {"gap", rw_report_detect_gap, rw_report_build_gap},
     {"sim", rw_report_detect_sim, rw_report_build_sim},
 };
 

@@ -1,8 +1,8 @@
 /* railwear pipeline — `railwear report DIR`: report.html of a run directory (issue 7).
  *
- * A report is built from sections, one per run kind (sim, campaign; gap to come). rw_report_run
- * detects the kind from the files in DIR (table `rw_report_kinds` in report.c: a detect function and a
- * build function per kind — a new kind such as gap is one build function and one table row), lets the
+ * A report is built from sections, one per run kind (sim, campaign, gap). rw_report_run
+ * detects the kind from the files in DIR (table `kinds` in report.c: a detect function and a
+ * build function per kind), lets the
  * kind's builder add summary rows, headlines, notes and figures, and writes DIR/report.html
  * atomically: self-contained (inline SVG and CSS, no script, no network), the summary table first,
  * then the headlines, then the figures. Every figure is also saved as DIR/plots/NAME.svg, .png and
@@ -39,7 +39,16 @@ typedef struct {
 
 int rw_report_detect_campaign(const char *dir);
 int rw_report_build_campaign(rw_report *r, const char *dir);
+int rw_report_detect_gap(const char *dir);
+int rw_report_build_gap(rw_report *r, const char *dir);
 int rw_report_detect_sim(const char *dir);
+/* Campaign: wear rate over the leading wheels' profiles by curve class, from the newest
+ * profiles/stepNNNN_wear_rates.csv.gz up to last_step (a note if there is none). */
+/* Sim and campaign: contact points vs lateral shift and delta-r / conicity vs amplitude from
+ * contact_geometry.csv and conicity.csv (a note if absent); figures named PREFIX_contact_points and
+ * PREFIX_conicity; what names the wheelset in titles ("leading wheelset"). */
+int rw_report_contact_figures(rw_report *r, const char *dir, const char *prefix, const char *what);
+int rw_report_wear_rates_figure(rw_report *r, const char *dir, int last_step, double last_km);
 int rw_report_build_sim(rw_report *r, const char *dir);
 
 /* Detects the kind of dir, builds and writes dir/report.html; *kind (may be NULL) gets the kind name.

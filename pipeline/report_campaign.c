@@ -502,6 +502,9 @@ int rw_report_build_campaign(rw_report *r, const char *dir)
         snprintf(line, sizeof line, "Where: %s.", where);
         rw_report_headline(r, line);
     }
+    rc = rw_report_wear_rates_figure(r, dir, steps[ns - 1], km[ns - 1]);
+    if (rc == 0) rc = rw_report_contact_figures(r, dir, "campaign", "leading wheelset, new and worn, on new rails");
+    if (rc) goto done;
     for (int w = 0; w < nw && rc == 0; w++) {
         if (strncmp(wheels[w], "ws1_", 4) && strcmp(wheels[w], lw)) continue;
         char fig[512], title[512], cap[1024];

@@ -214,6 +214,7 @@ int rw_report_build_sim(rw_report *r, const char *dir)
             else rw_figure_free(f);
         } else rc = rw_report_note(r, "Rigid track: no dynamic gauge (set flexible track in the case to get it).");
     }
+    if (rc == 0) rc = rw_report_contact_figures(r, dir, "sim", "leading wheelset on the track's rails");
 done:
     rw_table_free(&t);
     rw_kv_free(&kv);
