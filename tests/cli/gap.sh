@@ -85,5 +85,34 @@ assert abs(s['alignment']['lag_m']) <= 2.5 and s['alignment']['missing'] > 0
 for f in ('summary.json', 'traces.csv.gz', 'gap.svg', 'gap.png'):
     assert os.path.getsize(os.path.join(sys.argv[2], f)) > 0, f
 PY
+# the report of the gap directory: summary table first with the summary's ranking, the where bars
+# and the traces plot, whose data are the traces file's columns
+"$RAILWEAR" report "$tmp/diag" > "$tmp/rep.out" 2> "$tmp/err" && grep -q "gap report" "$tmp/rep.out" && ok \
+  || bad "gap report failed: $(cat "$tmp/err")"
+python3 - "$tmp/diag" <<'PY' && ok || bad "gap report.html"
+import csv, gzip, json, re, sys
+d = sys.argv[1]
+text = open(d + '/report.html', encoding='utf-8').read()
+s = json.load(open(d + '/summary.json'))
+assert text.index('id="summary"') < text.index('<svg'), 'summary table not first'
+top = s['ranking'][0]
+m = re.search(r'<th>1\. ([a-z_]+)</th><td>held-out RMS ([0-9.]+) -&gt; ([0-9.]+), shrink ([0-9.]+) %', text)
+assert m and m.group(1) == top['effect'], m and m.groups()
+assert abs(float(m.group(4)) - 100 * top['shrink']) < 0.06, (m.groups(), top['shrink'])
+for fig in ('svg-gap_where', 'svg-gap_traces'): assert 'id="%s"' % fig in text, fig
+assert 'explained by rail_roll' in text
+# the plotted measured trace of the first panel is a traces.csv.gz column, point for point
+rows = [r for r in csv.reader(l for l in open(d + '/plots/gap_traces.csv') if not l.startswith('#'))][1:]
+first = [r for r in rows if r[0] == '1' and r[1] == 'line' and r[2] == 'measured']
+tr = {round(float(t['s_m']), 3): t for t in csv.DictReader(gzip.open(d + '/traces.csv.gz', 'rt'))}
+cols = [c for c in next(iter(tr.values())) if c.endswith('_measured')]
+def same(c):
+    for a in first:
+        t = tr.get(round(float(a[3]), 3))
+        if t is None or abs(float(a[4]) - float(t[c])) > 1e-6 * max(1.0, abs(float(t[c]))): return False
+    return True
+assert len(first) > 0.9 * len(tr), (len(first), len(tr))
+assert any(same(c) for c in cols), 'plotted measured trace is no traces.csv.gz column'
+PY
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -24,7 +24,8 @@ D="$tmp/c"
 
 "$RAILWEAR" report "$D" > /dev/null || bad "report failed"
 [ -s "$D/report.html" ] && ok || bad "no report.html"
-for p in campaign_wheel_params campaign_wear_zones campaign_wheel_ws1_left campaign_wheel_ws1_right; do
+for p in campaign_wheel_params campaign_wear_zones campaign_wheel_ws1_left campaign_wheel_ws1_right \
+         campaign_wear_rates campaign_contact_points campaign_conicity; do
   for e in svg png csv; do [ -s "$D/plots/$p.$e" ] && ok || bad "missing plots/$p.$e"; done
 done
 
@@ -60,15 +61,18 @@ p = P(); p.feed(text)
 assert p.order and p.order[0] == 'summary', p.order[:3]
 dup = {i for i in p.ids if p.ids.count(i) > 1}
 assert not dup, 'duplicate ids: %s' % sorted(dup)[:5]
-want = ['svg-campaign_wheel_params', 'svg-campaign_wear_zones', 'svg-campaign_wheel_ws1_left', 'svg-campaign_wheel_ws1_right']
+want = ['svg-campaign_wheel_params', 'svg-campaign_wear_zones', 'svg-campaign_wheel_ws1_left', 'svg-campaign_wheel_ws1_right',
+        'svg-campaign_wear_rates', 'svg-campaign_conicity']
 got = {s['id']: s for s in p.svgs}
+assert 'svg-campaign_contact_points' in got, 'missing contact points plot'
+assert len(got['svg-campaign_contact_points']['title'].strip()) > 20
 nhist = sum(1 for _ in open(d + '/history.csv')) - 1
 for w in want:
     assert w in got, 'missing ' + w
     s = got[w]
     assert len(s['title'].strip()) > 20, (w, s['title'])
     # Sh/Sd/qR: one point per history row; profiles and depths: one per 0.25 mm of profile
-    need = nhist if w == 'svg-campaign_wheel_params' else 200
+    need = {'svg-campaign_wheel_params': nhist, 'svg-campaign_wear_rates': 20, 'svg-campaign_conicity': 20}.get(w, 200)
     assert nhist >= 3 and s['maxpts'] >= need, (w, 'longest data line has %d points, expected >= %d' % (s['maxpts'], need))
 # the summary table reports what summary.json says
 summ = json.load(open(d + '/summary.json'))
@@ -91,6 +95,65 @@ for w in ('ws1_left', 'ws1_right'):
     assert len(dep) > 100, (w, len(dep))
     steps = [float(h[w + '_depth_mm']) for h in hist]
     assert 0.8 * max(steps) <= max(dep) <= 1.2 * sum(steps) + 1e-4, (w, max(dep), steps)
+PY
+
+# wear-rate files: conservation of the worn area. For every wheel and rail and every step k, the
+# cross-section area between the profiles of steps k-1 and k (shoelace on the closed polygon of the
+# two polylines, whose unworn ends coincide) equals step_km x the sum over curve classes of the
+# rates x cell width. The rates come from the dynamics' contact patches, the areas from the profile
+# files after smoothing and the update: two different paths to the same removed material.
+python3 - "$D" <<'PY' && ok || bad "wear rates do not add up to the removed area"
+import csv, gzip, sys
+d = sys.argv[1]
+def pts(path):
+    out, on = [], False
+    for l in open(path):
+        t = l.split('!')[0].strip()
+        if t.startswith('point.begin'): on = True; continue
+        if t.startswith('point.end'): on = False; continue
+        if on and t: a = t.split(); out.append((float(a[0]), float(a[1])))
+    return out
+def area(a, b):
+    poly = a + b[::-1]; s = 0.0
+    for i in range(len(poly)):
+        (y1, z1), (y2, z2) = poly[i], poly[(i + 1) % len(poly)]; s += y1 * z2 - y2 * z1
+    return abs(s) / 2
+hist = list(csv.DictReader(open(d + '/history.csv')))
+checked = 0
+for k in range(1, len(hist)):
+    km = float(hist[k]['step_km'])
+    rows = list(csv.DictReader(gzip.open(d + '/profiles/step%04d_wear_rates.csv.gz' % k, 'rt')))
+    assert rows and all(float(r['rate_mm_per_km']) > 0 for r in rows)
+    for prof in sorted({r['profile'] for r in rows}):
+        ext = 'prw' if prof.startswith('ws') else 'prr'
+        rate = sum(float(r['rate_mm_per_km']) for r in rows if r['profile'] == prof) * 0.2 * km
+        a = area(pts(d + '/profiles/step%04d_%s.%s' % (k - 1, prof, ext)), pts(d + '/profiles/step%04d_%s.%s' % (k, prof, ext)))
+        assert rate > 0 and abs(a / rate - 1) < 0.01, (k, prof, a, rate)
+        checked += 1
+print('wear-rate area checks:', checked)
+assert checked >= 4 * 12
+PY
+
+# contact geometry: the new wheelset on new rails is symmetric, so delta-r is odd in y and the left
+# wheel's contact at shift y is the right wheel's at -y (the worn set after a right-hand curve is not)
+python3 - "$D" <<'PY' && ok || bad "contact geometry of the new wheelset is not symmetric"
+import csv, sys
+d = sys.argv[1]
+rows = [r for r in csv.DictReader(open(d + '/contact_geometry.csv')) if r['set'] == 'new' and r['primary'] == '1']
+L = {round(float(r['y_mm']), 4): r for r in rows if r['side'] == 'left'}
+R = {round(float(r['y_mm']), 4): r for r in rows if r['side'] == 'right'}
+n = 0
+for y in [round(-10 + 0.1 * i, 4) for i in range(201)]:
+    if y not in L or -y not in R or -y not in L: continue
+    assert abs(float(L[y]['dr_mm']) + float(L[-y]['dr_mm'])) < 1e-3, (y, L[y]['dr_mm'], L[-y]['dr_mm'])
+    assert abs(float(L[y]['y_wheel_mm']) - float(R[-y]['y_wheel_mm'])) < 0.05, (y, L[y]['y_wheel_mm'], R[-y]['y_wheel_mm'])
+    n += 1
+assert n > 150, n
+con = [r for r in csv.DictReader(l for l in open(d + '/conicity.csv') if not l.startswith('#'))]
+sets = {r['set'] for r in con}
+assert 'new' in sets and len(sets) == 2, sets
+a3 = [float(r['tan_gamma_e']) for r in con if r['set'] == 'new' and r['amplitude_mm'] == '3.00']
+assert a3 and 0.05 < a3[0] < 0.5, a3
 PY
 
 # a reached interval is marked in the parameter plot (summary edited as a campaign that hit Sd)
@@ -159,7 +222,8 @@ def png(path):
     return w, h, bpp, rows
 m = re.search(r'data-boxes="([^"]*)"', open(sys.argv[1]).read()); assert m, 'no boxes from the browser'
 boxes = json.loads(html.unescape(m.group(1)))
-want = ['svg-campaign_wheel_params', 'svg-campaign_wear_zones', 'svg-campaign_wheel_ws1_left', 'svg-campaign_wheel_ws1_right']
+want = ['svg-campaign_wheel_params', 'svg-campaign_wear_zones', 'svg-campaign_wheel_ws1_left', 'svg-campaign_wheel_ws1_right',
+        'svg-campaign_wear_rates', 'svg-campaign_contact_points', 'svg-campaign_conicity']
 w, h, bpp, rows = png(sys.argv[2])
 nonwhite = sum(1 for r in rows[::4] for x in range(0, w * bpp, bpp * 4) if r[x] < 240 or r[x + 1] < 240 or r[x + 2] < 240)
 assert nonwhite > 2000, 'shipped-size screenshot nearly blank (%d)' % nonwhite

@@ -12,9 +12,20 @@ D="$tmp/s"
 "$RAILWEAR" sim "$RW_SOURCE_DIR/missions/cases/metro-r100.yaml" --out "$D" --start 90 --distance 40 > /dev/null \
   || { echo "FAIL: sim run failed"; exit 1; }
 "$RAILWEAR" report "$D" > "$tmp/out" && grep -q "sim report" "$tmp/out" && ok || bad "report failed"
-for p in sim_forces sim_contact; do
+for p in sim_forces sim_contact sim_contact_points sim_conicity; do
   for e in svg png csv; do [ -s "$D/plots/$p.$e" ] && ok || bad "missing plots/$p.$e"; done
 done
+# the run's conicity table is the one `railwear conicity` gives for the case's wheel/rail geometry
+# (metro: S1002 on 60E1 1:40, gauge 1435, b2b 1360, r0 425; rigid wheelset free to roll)
+"$RAILWEAR" conicity --wheel s1002 --rail 60e1 --roll-free --r0 425 --amplitude 3 --json > "$tmp/con.json" \
+  && python3 - "$D/conicity.csv" "$tmp/con.json" <<'PY' && ok || bad "conicity.csv disagrees with railwear conicity"
+import csv, json, sys
+rows = [r for r in csv.DictReader(l for l in open(sys.argv[1]) if not l.startswith('#'))]
+ref = json.load(open(sys.argv[2]))
+r3 = [r for r in rows if r['amplitude_mm'] == '3.00']
+assert r3 and abs(float(r3[0]['tan_gamma_e']) - ref['conicity']) < 1e-5, (r3, ref)
+assert abs(float(r3[0]['wavelength_m']) - ref['wavelength_m']) < 2e-3, (r3, ref)
+PY
 python3 - "$D" <<'PY' && ok || bad "report.html structure / data"
 import csv, gzip, html.parser, json, re, sys
 d = sys.argv[1]
