@@ -210,6 +210,14 @@ static void wheel_name(int k, int s, char *buf, size_t n) { snprintf(buf, n, "ws
 /* wheel i of the history columns: ws1_left, ws1_right, ws2_left, ... */
 static void history_wheel_name(int i, char *buf, size_t n) { wheel_name(i / 2, i % 2, buf, n); }
 
+/* Side name of rail i (profiles_t.rail): outer/inner in a curve class, left/right on tangent track;
+ * the same in history.csv columns, profile files and wear-rate files. */
+static const char *rail_side(const rw_mission *m, size_t i)
+{
+    int curve = m->classes[i / 2].radius_m[0] > 0;
+    return i % 2 ? (curve ? "inner" : "right") : (curve ? "outer" : "left");
+}
+
 static int measure_wheels(const profiles_t *pr, wear_wheel_params w[DYN_VEH_NWS][2])
 {
     for (int k = 0; k < DYN_VEH_NWS; k++)
@@ -233,8 +241,7 @@ static void history_header(const rw_mission *m, char *buf, size_t n)
         }
     for (size_t c = 0; !m->is_route && c < m->n_classes; c++)
         for (int s = 0; s < 2; s++) {
-            const char *r = s ? (m->classes[c].radius_m[0] > 0 ? "inner" : "right")
-                              : (m->classes[c].radius_m[0] > 0 ? "outer" : "left");
+            const char *r = rail_side(m, 2 * c + (size_t)s);
             len += (size_t)snprintf(buf + len, n - len, ",%s_%s_W1_mm,%s_%s_W3_mm,%s_%s_area_mm2", m->classes[c].name,
                                     r, m->classes[c].name, r, m->classes[c].name, r);
         }
@@ -290,7 +297,7 @@ static int write_step_profiles(const char *dir, int step, const profiles_t *pr, 
         }
     for (size_t i = 0; !m->is_route && i < pr->n_rails; i++) {
         snprintf(path, sizeof path, "%s/profiles/step%04d_%s_%s.prr", dir, step, m->classes[i / 2].name,
-                 i % 2 ? "inner" : "outer");
+                 rail_side(m, i));
         int rc = dyn_profile_write(pr->rail[i], path);
         if (rc) return rc;
     }
@@ -326,7 +333,7 @@ static const char *stop_reason(const rw_mission *m, const rw_checkpoint *ck, dou
 }
 
 static int write_summary(const char *path, const rw_mission *m, const rw_campaign_opts *o, const rw_checkpoint *ck,
-                         const rw_projection *pj, double wall, double total_km)
+                         const rw_projection *pj, const rw_rail_limit *rl, double wall, double total_km)
 {
     rw_json *j = NULL;
     int rc = rw_json_create(&j);
@@ -350,6 +357,22 @@ static int write_summary(const char *path, const rw_mission *m, const rw_campaig
         rw_json_num(j, pj->basis_from_km), rw_json_num(j, pj->basis_to_km);
         rw_json_end_array(j);
     }
+    if (m->W1_max_mm > 0 || m->W3_max_mm > 0) {
+        /* rail maintenance: the first rail to reach limits.W1_max_mm / W3_max_mm (reported, no stop) */
+        rw_json_key(j, "rail_limit_km");
+        if (rl->found) rw_json_num(j, rl->km);
+        else rw_json_str(j, "not reached");
+        rw_json_key(j, "rail_limit_parameter"), rw_json_str(j, rl->found ? rl->parameter : "none");
+        rw_json_key(j, "rail_limit_rail"), rw_json_str(j, rl->found ? rl->rail : "none");
+    }
+    rw_json_key(j, "limits");
+    rw_json_begin_object(j);
+    rw_json_key(j, "Sh_max_mm"), rw_json_num(j, m->Sh_max_mm);
+    rw_json_key(j, "Sd_min_mm"), rw_json_num(j, m->Sd_min_mm);
+    rw_json_key(j, "qR_min_mm"), rw_json_num(j, m->qR_min_mm);
+    rw_json_key(j, "W1_max_mm"), rw_json_num(j, m->W1_max_mm);
+    rw_json_key(j, "W3_max_mm"), rw_json_num(j, m->W3_max_mm);
+    rw_json_end_object(j);
     rw_json_key(j, "distance_km"), rw_json_num(j, ck->distance_km);
     rw_json_key(j, "stopped_by"), rw_json_str(j, stop_reason(m, ck, total_km));
     rw_json_key(j, "steps"), rw_json_int(j, ck->step);
@@ -436,7 +459,7 @@ static int write_wear_rates(const char *path, const rw_mission *m, const profile
         const dyn_profile *p = is_wheel ? pr->wheel[t / 2][t % 2] : pr->rail[ri];
         char name[96];
         if (is_wheel) wheel_name(t / 2, t % 2, name, sizeof name);
-        else snprintf(name, sizeof name, "%s_%s", m->classes[ri / 2].name, ri % 2 ? "inner" : "outer");
+        else snprintf(name, sizeof name, "%s_%s", m->classes[ri / 2].name, rail_side(m, ri));
         for (size_t g = 0; rc == 0 && g < ngroups; g++) {
             if (!is_wheel && g != ri / 2) continue;
             wear_dist *sum = NULL;
@@ -688,7 +711,9 @@ int rw_campaign_run(const rw_mission *m, const rw_campaign_opts *o, rw_campaign_
         if (rc == 0 && !ck.interval_found)
             rc = rw_campaign_project(ck.rows, ck.n_rows, 2 * DYN_VEH_NWS, history_wheel_name, m->Sh_max_mm,
                                      m->Sd_min_mm, m->qR_min_mm, &res->projection);
-        if (rc == 0) rc = write_summary(sum_path, m, o, &ck, &res->projection, wall, total_km);
+        if (rc == 0)
+            rc = rw_campaign_rail_limit(header, ck.rows, ck.n_rows, m->W1_max_mm, m->W3_max_mm, &res->rail_limit);
+        if (rc == 0) rc = write_summary(sum_path, m, o, &ck, &res->projection, &res->rail_limit, wall, total_km);
         memset(ck.wheel, 0, sizeof ck.wheel);
         ck.n_rails = 0;
     }
@@ -705,7 +730,7 @@ int rw_campaign_run(const rw_mission *m, const rw_campaign_opts *o, rw_campaign_
             }
         for (size_t i = 0; i < cur.n_rails; i++) {
             char p[4400];
-            snprintf(p, sizeof p, "%s/step0000_%s_%s.prr", cmd, m->classes[i / 2].name, i % 2 ? "inner" : "outer");
+            snprintf(p, sizeof p, "%s/step0000_%s_%s.prr", cmd, m->classes[i / 2].name, rail_side(m, i));
             remove(p);
         }
         snprintf(cmd + strlen(cmd), sizeof cmd - strlen(cmd), "/step0001_wear_rates.csv.gz");

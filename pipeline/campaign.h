@@ -16,6 +16,7 @@
 #define RW_CAMPAIGN_H
 
 #include "campaign_projection.h"
+#include "campaign_rail_limits.h"
 #include "mission.h"
 
 typedef struct {
@@ -46,6 +47,7 @@ typedef struct {
     char stopped_by[16];
     double target_km;            /* the distance requested */
     char history_path[4200], summary_path[4200];
+    rw_rail_limit rail_limit; /* first rail to reach limits.W1_max_mm / W3_max_mm */
 } rw_campaign_result;
 
 /* Runs (or resumes) the campaign; writes out_dir/history.csv, out_dir/summary.json, profiles per step

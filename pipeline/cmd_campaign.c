@@ -77,6 +77,12 @@ int rw_campaign_main(const char *cmd, const char *mission_path, const char *out,
                            r.projection.interval_km, r.projection.parameter, r.projection.wheel,
                            r.projection.basis_from_km, r.projection.basis_to_km);
             }
+            if (r.rail_limit.found)
+                printf("rail limit: %s of rail %s reaches its limit after %.0f km\n", r.rail_limit.parameter,
+                       r.rail_limit.rail, r.rail_limit.km);
+            else if (m->W1_max_mm > 0 || m->W3_max_mm > 0)
+                printf("rail limit: not reached within %.0f km (W1 %.3g / W3 %.3g mm)\n", r.distance_km, m->W1_max_mm,
+                       m->W3_max_mm);
             printf("history: %s\nsummary: %s\nreport:  %s/report.html\n", r.history_path, r.summary_path, out);
         }
     }

@@ -371,8 +371,9 @@ static int zones_figure(rw_report *r, const char *dir, char wheels[][24], int nw
                             "flange for the leading wheels.");
 }
 
-/* Curve classes with rail profiles at step 0 (files step0000_CLASS_outer.prr). */
-static int rail_classes(const char *dir, char names[][64], int max)
+/* Curve classes with rail profiles at step 0: files step0000_CLASS_outer.prr (curves; inner is the
+ * other) or step0000_CLASS_left.prr (tangent track; right is the other). tangent[k] says which. */
+static int rail_classes(const char *dir, char names[][64], int *tangent, int max)
 {
     char path[4200];
     snprintf(path, sizeof path, "%s/profiles", dir);
@@ -382,13 +383,17 @@ static int rail_classes(const char *dir, char names[][64], int max)
     struct dirent *e;
     while ((e = readdir(d)) && n < max) {
         const char *s = e->d_name;
-        size_t L = strlen(s);
-        const char *suf = "_outer.prr";
-        if (strncmp(s, "step0000_", 9) || L < 9 + 10 + 1 || strcmp(s + L - 10, suf)) continue;
-        size_t k = L - 9 - 10;
+        size_t L = strlen(s), suf;
+        int tan;
+        if (strncmp(s, "step0000_", 9)) continue;
+        if (L > 9 + 10 && !strcmp(s + L - 10, "_outer.prr")) suf = 10, tan = 0;
+        else if (L > 9 + 9 && !strcmp(s + L - 9, "_left.prr")) suf = 9, tan = 1;
+        else continue;
+        size_t k = L - 9 - suf;
         if (k >= 64) continue;
         memcpy(names[n], s + 9, k);
         names[n][k] = 0;
+        tangent[n] = tan;
         n++;
     }
     closedir(d);
@@ -397,6 +402,8 @@ static int rail_classes(const char *dir, char names[][64], int max)
         for (int j = i; j > 0 && strcmp(names[j - 1], names[j]) > 0; j--) {
             char t[64];
             memcpy(t, names[j], 64), memcpy(names[j], names[j - 1], 64), memcpy(names[j - 1], t, 64);
+            int tt = tangent[j];
+            tangent[j] = tangent[j - 1], tangent[j - 1] = tt;
         }
     return n;
 }
@@ -439,6 +446,14 @@ int rw_report_build_campaign(rw_report *r, const char *dir)
                        kv_num(&kv, "projection_basis_km[1]", NAN));
     }
     rw_report_rowf(r, "limits [mm]", "Sh <= %.1f, Sd >= %.1f, qR >= %.1f", lim[0], lim[1], lim[2]);
+    double rail_km = kv_num(&kv, "rail_limit_km", NAN);
+    if (isfinite(rail_km))
+        rw_report_rowf(r, "rail limit reached [km]", "%.0f (%s of %s; limits W1 %.1f, W3 %.1f mm)", rail_km,
+                       rw_kv_get(&kv, "rail_limit_parameter"), rw_kv_get(&kv, "rail_limit_rail"),
+                       kv_num(&kv, "limits.W1_max_mm", 0), kv_num(&kv, "limits.W3_max_mm", 0));
+    else if (rw_kv_get(&kv, "rail_limit_km"))
+        rw_report_rowf(r, "rail limit reached [km]", "not reached (limits W1 %.1f, W3 %.1f mm)",
+                       kv_num(&kv, "limits.W1_max_mm", 0), kv_num(&kv, "limits.W3_max_mm", 0));
     if (isfinite(distance)) rw_report_rowf(r, "distance run [km]", "%.1f", distance);
     if ((v = rw_kv_get(&kv, "steps"))) rw_report_row(r, "wear steps", v);
     if ((v = rw_kv_get(&kv, "cases"))) rw_report_row(r, "dynamics cases per step", v);
@@ -521,11 +536,12 @@ int rw_report_build_campaign(rw_report *r, const char *dir)
     if (rc) goto done;
     /* rails per curve class */
     char classes[16][64];
-    int nc = rail_classes(dir, classes, 16);
+    int tangent[16];
+    int nc = rail_classes(dir, classes, tangent, 16);
     for (int c = 0; c < nc && rc == 0; c++) {
         for (int side = 0; side < 2 && rc == 0; side++) {
             char name[96], fig[512], title[512], cap[1024];
-            snprintf(name, sizeof name, "%s_%s", classes[c], side ? "inner" : "outer");
+            snprintf(name, sizeof name, "%s_%s", classes[c], tangent[c] ? (side ? "right" : "left") : (side ? "inner" : "outer"));
             /* did this rail evolve? peak depth at the last step */
             dyn_profile *p0 = NULL, *p1 = NULL;
             depth_curve dc = {0};
@@ -552,7 +568,7 @@ int rw_report_build_campaign(rw_report *r, const char *dir)
             lower[k] = 0;
             snprintf(fig, sizeof fig, "campaign_rail_%s", lower);
             snprintf(title, sizeof title, "Rail, curve class %s, %s rail: profile new vs worn and wear depth", classes[c],
-                     side ? "inner (or right)" : "outer (or left)");
+                     tangent[c] ? (side ? "right" : "left") : (side ? "inner" : "outer"));
             snprintf(cap, sizeof cap,
                      "Rail %s (canonical frame: y toward the field side, gauge face at negative y, z down); new "
                      "profile dashed, worn profiles at the middle and last steps; lower panel: wear depth normal "

@@ -156,6 +156,32 @@ a3 = [float(r['tan_gamma_e']) for r in con if r['set'] == 'new' and r['amplitude
 assert a3 and 0.05 < a3[0] < 0.5, a3
 PY
 
+# rail limits: with W1_max 0.001 mm the first rail to reach it and the distance (linear between the
+# two history rows that bracket it) are the ones the history itself gives
+printf 'include: %s\nlimits: {W1_max_mm: 0.001, W3_max_mm: 25}\n' "$RW_SOURCE_DIR/tests/data/missions/short.yaml" > "$tmp/rl.yaml"
+"$RAILWEAR" campaign "$tmp/rl.yaml" --out "$tmp/rl" --distance 4 > "$tmp/rl.out" 2>&1 || bad "rail-limit campaign failed"
+python3 - "$tmp/rl" "$tmp/rl.out" <<'PY' && ok || bad "rail limit: $(grep 'rail limit' "$tmp/rl.out")"
+import csv, json, re, sys
+d = sys.argv[1]
+hist = list(csv.DictReader(open(d + '/history.csv')))
+best = None
+for a, b in zip(hist, hist[1:]):
+    for c in b:
+        if c.endswith('_W1_mm') and float(b[c]) >= 0.001:
+            x0, x1, w0, w1 = float(a['distance_km']), float(b['distance_km']), float(a[c]), float(b[c])
+            km = x0 if w0 >= 0.001 else x0 + (x1 - x0) * (0.001 - w0) / (w1 - w0)
+            if best is None or km < best[0]: best = (km, c[:-6])
+    if best: break
+assert best, 'no rail reached W1 0.001 mm in the history'
+s = json.load(open(d + '/summary.json'))
+assert s['limits']['W1_max_mm'] == 0.001 and s['rail_limit_parameter'] == 'W1', s
+assert s['rail_limit_rail'] == best[1] and abs(s['rail_limit_km'] - best[0]) < 1e-3 * best[0] + 0.01, (s['rail_limit_km'], best)
+out = open(sys.argv[2]).read()
+assert re.search(r'rail limit: W1 of rail %s reaches its limit after %.0f km' % (best[1], best[0]), out), out
+html = open(d + '/report.html').read()
+assert '<th>rail limit reached [km]</th>' in html
+PY
+
 # a reached interval is marked in the parameter plot (summary edited as a campaign that hit Sd)
 cp -r "$D" "$tmp/hit"
 python3 - "$tmp/hit/summary.json" <<'PY'
