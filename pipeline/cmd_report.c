@@ -12,11 +12,14 @@ static const char help[] =
     "\n"
     "Writes DIR/report.html for a run directory: the summary table first, then the plots (inline SVG,\n"
     "self-contained: no script, no network). The kind of run is detected from DIR's files:\n"
-    "  campaign  (summary.json + history.csv + profiles/): wheel and rail profiles new vs worn with the\n"
-    "            wear depth, where the wheel wore (flange vs tread), Sh/Sd/qR vs distance with their\n"
-    "            limits and the reprofiling interval\n"
+    "  campaign  (summary.json + history.csv + profiles/): Sh/Sd/qR vs distance with their limits and\n"
+    "            the reprofiling interval, where the wheels wore (flange vs tread), wheel and rail\n"
+    "            profiles new vs worn with the wear depth, wear rate per curve class, contact points\n"
+    "            vs lateral shift and delta-r / conicity vs amplitude (new vs worn)\n"
     "  sim       (summary.json + timeseries.csv.gz): Y, Q, Y/Q of the leading wheelset along the track,\n"
-    "            contact position on the wheel, dynamic gauge (flexible track)\n"
+    "            contact position on the wheel, dynamic gauge (flexible track), contact geometry\n"
+    "  gap       (summary.json + traces.csv.gz): verdict, ranking of the effects with held-out shrink,\n"
+    "            where the residual lies (zones, channels), measured/baseline/corrected traces\n"
     "Every plot is also written to DIR/plots/NAME.svg and NAME.png, with its data in NAME.csv.\n"
     "exit: 0 ok, 1 runtime failure, 2 DIR is not a run directory or a run file is unreadable\n";
 

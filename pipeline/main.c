@@ -14,6 +14,7 @@ int rw_cmd_campaign(int argc, char **argv);
 int rw_cmd_sim(int argc, char **argv);
 int rw_cmd_report(int argc, char **argv);
 int rw_cmd_gap(int argc, char **argv);
+int rw_cmd_plot(int argc, char **argv);
 
 static const rw_command commands[] = {
     {"profile", "profile info FILE [--ref FILE] [--json] | profile gen NAME --out FILE", rw_cmd_profile},
@@ -23,7 +24,8 @@ static const rw_command commands[] = {
     {"sim", "one vehicle-track dynamics run of a case: time series, contacts, summary", rw_cmd_sim},
     {"campaign", "wear campaign of a mission: reprofiling interval, history, profiles", rw_cmd_campaign},
     {"gap", "sim-to-real gap: where measured data depart, which effect explains it, how far", rw_cmd_gap},
-    {"report", "report.html with plots of a run directory (sim, campaign)", rw_cmd_report},
+    {"report", "report.html with plots of a run directory (sim, campaign, gap)", rw_cmd_report},
+    {"plot", "render plot data (the CSV beside every plot) to SVG and PNG", rw_cmd_plot},
     {"demo", "run the shipped default job", rw_cmd_demo},
 };
 

@@ -5,7 +5,9 @@ The reference profile files have z up for rails and z < 0 toward the flange tip 
 converted to railwear's canonical frame (z down) here. Criterion: inside the reference file's
 tolerance band at every tabulated amplitude.
 
-usage: en15302_profiles.py RAILWEAR SHARED_DIR [--markdown FILE] [--known E:AMPLITUDE ...]"""
+usage: en15302_profiles.py RAILWEAR SHARED_DIR [--markdown FILE] [--plot-csv FILE] [--known E:AMPLITUDE ...]
+--plot-csv writes the comparison as plot data for `railwear plot FILE --out BASE --grid 2x2`
+(one panel per case: railwear from the profiles, the Annex E reference, the tolerance band)."""
 import csv, json, os, subprocess, sys, tempfile
 
 def rows(path):
@@ -14,9 +16,10 @@ def rows(path):
 def main():
     a = sys.argv[1:]
     exe, shared = a[0], a[1]
-    md, known, i = None, set(), 2
+    md, plot_csv, known, i = None, None, set(), 2
     while i < len(a):
         if a[i] == '--markdown': md = a[i + 1]; i += 2
+        elif a[i] == '--plot-csv': plot_csv = a[i + 1]; i += 2
         elif a[i] == '--known':
             i += 1
             while i < len(a) and not a[i].startswith('--'): known.add(a[i]); i += 1
@@ -30,8 +33,8 @@ def main():
             for y, z in rows(f'{ref}/profile_{name}.csv'): f.write('%s,%.6f\n' % (y, -float(z)))
         return out
     rail = convert('SUIC519A')
-    passed, failed, lines = 0, [], []
-    for case, w in (('E1', 'A'), ('E2', 'B'), ('E3', 'H'), ('E4', 'I')):
+    passed, failed, lines, plot = 0, [], [], []
+    for k, (case, w) in enumerate( (('E1', 'A'), ('E2', 'B'), ('E3', 'H'), ('E4', 'I'))):
         wheel = convert('RUIC519' + w)
         worst = 0.0
         outside = []
@@ -42,6 +45,9 @@ def main():
             if p.returncode:
                 failed.append(f'{case}:{r[0]} error {p.stderr.strip()}'); continue
             c = json.loads(p.stdout)['conicity']
+            for series, v in (('railwear (profiles)', c), ('reference (EN 15302 Annex E)', tref),
+                              ('tolerance upper', up), ('tolerance lower', lo)):
+                plot.append((k + 1, series, amp, v))
             worst = max(worst, abs(c - tref))
             if lo - 1e-9 <= c <= up + 1e-9: passed += 1
             else:
@@ -60,6 +66,17 @@ def main():
     table = ('| case | wheels/rail | 2 mm (ref) | 3 mm (ref) | 4 mm (ref) | max abs diff | outside the band |\n'
              '|---|---|---|---|---|---|---|\n' + '\n'.join(lines) + '\n')
     if md: open(md, 'w').write(table)
+    if plot_csv:
+        with open(plot_csv, 'w') as f:
+            f.write('# EN 15302 Annex D profiles: railwear conicity vs the Annex E reference and its band\n')
+            for k, (case, w) in enumerate((('E1', 'A'), ('E2', 'B'), ('E3', 'H'), ('E4', 'I'))):
+                f.write('# panel %d: %s (wheels %s/%s, rail A, gauge 1435.16 mm); x = amplitude [mm]; y = tan gamma_e [-]\n'
+                        % (k + 1, case, w, w))
+            f.write('panel,kind,series,x,y\n')
+            for series in ('railwear (profiles)', 'reference (EN 15302 Annex E)', 'tolerance upper', 'tolerance lower'):
+                kind = 'markers' if series.startswith('reference') else 'line'
+                for panel, s_, x, y in plot:
+                    if s_ == series: f.write('%d,%s,%s,%g,%g\n' % (panel, kind, series, x, y))
     else: sys.stdout.write(table)
     for f in failed: print('FAIL', f)
     print(f'{passed} passed, {len(failed)} failed')

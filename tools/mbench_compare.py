@@ -4,7 +4,8 @@
 solution. Criteria (issue 3): contact position y_track within 1.0 mm, contact angle within 0.02 rad,
 total lateral and longitudinal forces on the rail within 15 % or 300 N, whichever is larger.
 
-usage: mbench_compare.py RAILWEAR SHARED_DIR [--markdown FILE] [--known side:y:quantity ...]
+usage: mbench_compare.py RAILWEAR SHARED_DIR [--markdown FILE] [--plot-csv FILE] [--known side:y:quantity ...]
+--plot-csv writes the comparison as plot data for `railwear plot FILE --out BASE --grid 3x2`.
 Exit 1 if a criterion fails, except for the documented known deviations given with --known."""
 import csv, json, subprocess, sys
 
@@ -13,10 +14,11 @@ def main():
     if len(args) < 2:
         print(__doc__); return 2
     exe, shared = args[0], args[1]
-    md_path, known = None, set()
+    md_path, plot_csv, known = None, None, set()
     i = 2
     while i < len(args):
         if args[i] == '--markdown': md_path = args[i + 1]; i += 2
+        elif args[i] == '--plot-csv': plot_csv = args[i + 1]; i += 2
         elif args[i] == '--known':
             i += 1
             while i < len(args) and not args[i].startswith('--'): known.add(args[i]); i += 1
@@ -59,6 +61,21 @@ def main():
            '|---|---|---|---|---|---|---|---|---|---|---|---|---|\n')
     body = ''.join('| %s | %.0f | %d | %.2f | %.2f | %+.2f | %.4f | %.4f | %.0f | %.0f | %.0f | %.0f | %s |\n' % t
                    for t in table)
+    if plot_csv:
+        with open(plot_csv, 'w') as f:
+            f.write('# Manchester benchmark A-2.2 (S1002 on UIC60 1:40, 10 kN): railwear vs CONTACT\n')
+            panels = [('contact position y_track [mm]', 3, 4), ('total Fx on the rail [N]', 8, 9),
+                      ('total Fy on the rail [N]', 10, 11)]
+            for k, (lab, _, _) in enumerate(panels):
+                for j, side in enumerate(('left', 'right')):
+                    f.write('# panel %d: %s wheel: %s; x = lateral shift y [mm]; y = %s\n' % (2 * k + j + 1, side,
+                            lab.split(' [')[0], lab))
+            f.write('panel,kind,series,x,y\n')
+            for k, (_, ci, ri) in enumerate(panels):
+                for j, side in enumerate(('left', 'right')):
+                    for name, col, kind in (('railwear', ci, 'line'), ('reference (CONTACT)', ri, 'markers')):
+                        for t in table:
+                            if t[0] == side: f.write('%d,%s,%s,%g,%g\n' % (2 * k + j + 1, kind, name, t[1], t[col]))
     if md_path:
         open(md_path, 'w').write(hdr + body)
     else:

@@ -1,0 +1,113 @@
+#!/usr/bin/env bash
+# Regenerates the figures of docs/validation.md into docs/figures/ (PNG, and the CSV of each plot's
+# data): every figure comes from a run of the railwear binary against the reference data of
+# ../shared/reference, drawn by `railwear plot` or by `railwear report`.
+#   usage: bash tools/validation-figures.sh [BUILD_DIR] [SHARED_DIR] [--gap]
+# --gap also reruns the gap diagnosis of the R 183 m case with rail roll withheld (about 9 min on two
+# idle cores; docs/performance.md).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${1:-$root/build}
+shared=${2:-$root/../shared}
+gap=0; for a in "$@"; do [ "$a" = --gap ] && gap=1; done
+R="$build/railwear"
+out="$root/docs/figures"
+mkdir -p "$out"
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+keep() { # keep SRC_BASE NAME: the PNG and the data CSV of a plot into docs/figures
+    cp "$1.png" "$out/$2.png"; cp "$1.csv" "$out/$2.csv"
+}
+
+# §1 UIC 510-2: Sh, Sd, qR of the built-in S1002 and of the benchmark's S1002 file minus the values
+# PHYSICS.md §2 gives for the new profile (28.000, 32.500, 10.794 mm; test tolerance 0.02 mm)
+{
+    echo "# UIC 510-2 wheel parameters of S1002: railwear minus the reference values of the new profile"
+    echo "# panel 1: Sh, Sd, qR (x = 1, 2, 3) of each profile; x = parameter (1 Sh, 2 Sd, 3 qR); y = railwear - reference [mm]"
+    echo "panel,kind,series,x,y"
+    for p in s1002 "$shared/reference/mbench/MBench_S1002_v3.prw"; do
+        name=$( [ "$p" = s1002 ] && echo "built-in s1002" || echo "MBench_S1002_v3.prw" )
+        "$R" profile info "$p" --json | python3 -c "
+import json, sys
+j = json.load(sys.stdin)
+for k, (q, ref) in enumerate((('Sh', 28.000), ('Sd', 32.500), ('qR', 10.794))): print('1,markers,$name,%d,%.6f' % (k + 1, j[q] - ref))"
+    done
+    echo "1,hline,tolerance +0.02 mm,,0.02"
+    echo "1,hline,tolerance -0.02 mm,,-0.02"
+} > "$tmp/uic510.csv"
+"$R" plot "$tmp/uic510.csv" --out "$tmp/uic510" --size 900x500 > /dev/null
+keep "$tmp/uic510" uic510_s1002
+
+# §4 EN 15302: conicity of the Annex D profiles against the Annex E reference curves and band
+python3 "$root/tools/en15302_profiles.py" "$R" "$shared" --plot-csv "$tmp/en15302.csv" \
+    --known E3:2.5 E3:2.6 E3:6.8 E4:1.8 > /dev/null
+"$R" plot "$tmp/en15302.csv" --out "$tmp/en15302" --grid 2x2 --size 1200x820 > /dev/null
+keep "$tmp/en15302" en15302_profiles
+
+# §7 Manchester benchmark A-2.2: contact position and forces against CONTACT
+python3 "$root/tools/mbench_compare.py" "$R" "$shared" --plot-csv "$tmp/mbench.csv" \
+    --known left:0:fx right:0:fx > /dev/null
+"$R" plot "$tmp/mbench.csv" --out "$tmp/mbench" --grid 3x2 --size 1200x1100 > /dev/null
+keep "$tmp/mbench" mbench_a22
+
+# §3 and §8: contact geometry, conicity and wheel forces of the metro on the R 100 m curve
+"$R" sim "$root/missions/cases/metro-r100.yaml" --out "$tmp/sim" > /dev/null
+"$R" report "$tmp/sim" > /dev/null
+keep "$tmp/sim/plots/sim_contact_points" contact_points_s1002_60e1
+keep "$tmp/sim/plots/sim_conicity" conicity_s1002_60e1
+keep "$tmp/sim/plots/sim_forces" sim_metro_r100_forces
+
+# §9/§10: a short campaign (tests/data/missions/short.yaml to 4 km): its report plots, and the
+# conservation check of the wear rates (removed area from the profile files vs step_km x rates)
+"$R" campaign "$root/tests/data/missions/short.yaml" --out "$tmp/camp" --distance 4 > /dev/null 2>&1
+keep "$tmp/camp/plots/campaign_wear_rates" campaign_short_wear_rates
+keep "$tmp/camp/plots/campaign_wear_zones" campaign_short_wear_zones
+python3 - "$tmp/camp" "$tmp/conservation.csv" <<'PY'
+import csv, gzip, sys
+d, outp = sys.argv[1], sys.argv[2]
+def pts(path):
+    out, on = [], False
+    for l in open(path):
+        t = l.split('!')[0].strip()
+        if t.startswith('point.begin'): on = True; continue
+        if t.startswith('point.end'): on = False; continue
+        if on and t: a = t.split(); out.append((float(a[0]), float(a[1])))
+    return out
+def area(a, b):
+    poly = a + b[::-1]; s = 0.0
+    for i in range(len(poly)):
+        (y1, z1), (y2, z2) = poly[i], poly[(i + 1) % len(poly)]; s += y1 * z2 - y2 * z1
+    return abs(s) / 2
+hist = list(csv.DictReader(open(d + '/history.csv')))
+rows_out = []
+for k in range(1, len(hist)):
+    km = float(hist[k]['step_km'])
+    rows = list(csv.DictReader(gzip.open(d + '/profiles/step%04d_wear_rates.csv.gz' % k, 'rt')))
+    for prof in sorted({r['profile'] for r in rows}):
+        ext = 'prw' if prof.startswith('ws') else 'prr'
+        rate = sum(float(r['rate_mm_per_km']) for r in rows if r['profile'] == prof) * 0.2 * km
+        a = area(pts(d + '/profiles/step%04d_%s.%s' % (k - 1, prof, ext)), pts(d + '/profiles/step%04d_%s.%s' % (k, prof, ext)))
+        rows_out.append(('wheels' if ext == 'prw' else 'rails', a, rate))
+hi = max(max(a, r) for _, a, r in rows_out) * 1.05
+with open(outp, 'w') as f:
+    f.write('# Wear-rate conservation: area removed per step from the profile files vs the dynamics\' wear rates\n')
+    f.write('# panel 1: every profile and wear step of the short campaign; x = area between the profiles of steps k-1 and k [mm2]; '
+            'y = step_km x sum of rate x cell width [mm2]\n')
+    f.write('panel,kind,series,x,y\n')
+    f.write('1,line,reference (equal areas),0,0\n1,line,reference (equal areas),%g,%g\n' % (hi, hi))
+    for g in ('wheels', 'rails'):
+        for s, a, r in rows_out:
+            if s == g: f.write('1,markers,%s,%.6g,%.6g\n' % (g, a, r))
+PY
+"$R" plot "$tmp/conservation.csv" --out "$tmp/conservation" --size 900x600 > /dev/null
+keep "$tmp/conservation" wear_rate_conservation
+
+# §11: gap diagnosis of the R 183 m case with rail roll withheld
+if [ "$gap" = 1 ]; then
+    c="$root/missions/cases/loco-r183.yaml"
+    "$R" gap synth --case "$c" --effect rail_roll=150 --seed 7 --out "$tmp/rr.csv" > /dev/null
+    "$R" gap --measured "$tmp/rr.csv" --case "$c" --out "$tmp/gap" --threads 2 > /dev/null
+    "$R" report "$tmp/gap" > /dev/null
+    keep "$tmp/gap/plots/gap_where" gap_rail_roll_where
+    keep "$tmp/gap/plots/gap_traces" gap_rail_roll_traces
+fi
+ls "$out"
