@@ -308,6 +308,30 @@ ex_report() {
         && ok || bad "report.html: no summary table or inline SVG, or a script"
 }
 
+ex_plot() {
+    # the Sh/Sd/qR plot of a campaign report rendered again from its CSV: same series, same points
+    local d="$tmp/plotsrc"
+    printf 'panel,kind,series,x,y\n' > "$d.bad.csv"
+    printf '# title\n# panel 1: p; x = a [m]; y = b [N]\n# panel 2: q; x = c [m]; y = d [N]\npanel,kind,series,x,y\n' > "$d.csv"
+    printf '1,line,one,0,1\n1,line,one,1,2\n1,markers,reference data,0.5,1.5\n2,hline,limit,,3\n2,line,two,0,4\n' >> "$d.csv"
+    run plot "$RAILWEAR" plot "$d.csv" --out "$tmp/plotout" --grid 1x2 --size 900x400 || return
+    nonempty "plot" "$tmp/plotout.svg" "$tmp/plotout.png" "$tmp/plotout.csv"
+    pycheck "plot data round trip" "$d.csv" "$tmp/plotout.csv" <<'PY'
+import sys
+rows = lambda p: [l.strip() for l in open(p) if l.strip() and not l.startswith(('#', 'panel,'))]
+a, b = rows(sys.argv[1]), rows(sys.argv[2])
+norm = lambda r: [f if i < 3 else ('%g' % float(f) if f else '') for i, f in enumerate(r.split(','))]
+assert sorted(map(norm, a)) == sorted(map(norm, b)), (a, b)
+PY
+    "$RAILWEAR" plot "$d.bad.csv" --out "$tmp/plotbad" > /dev/null 2> "$tmp/plotbad.err"
+    [ $? -eq 2 ] && grep -q "plotsrc.bad.csv" "$tmp/plotbad.err" && grep -q "no data rows" "$tmp/plotbad.err" && ok \
+        || bad "plot of a file without rows: $(cat "$tmp/plotbad.err")"
+    printf 'panel,kind,series,x,y\n1,bars,a,1,2\n' > "$d.bad.csv"
+    "$RAILWEAR" plot "$d.bad.csv" --out "$tmp/plotbad" > /dev/null 2> "$tmp/plotbad.err"
+    [ $? -eq 2 ] && grep -q "plotsrc.bad.csv:2: kind 'bars'" "$tmp/plotbad.err" && [ ! -e "$tmp/plotbad.svg" ] && ok \
+        || bad "plot of a bad kind: $(cat "$tmp/plotbad.err")"
+}
+
 GAP_CASE="$SRC/tests/data/gap/loco-r183-short.yaml"
 ex_gap_list_effects() {
     run gle "$RAILWEAR" gap --list-effects --json || return
