@@ -106,7 +106,11 @@ static int run_unit(const fit_ctx *f, const rw_gap_effect *e, const double *u, d
     rw_gap_on on = {e, {0}};
     for (int p = 0; p < e->np; p++) on.v[p] = rw_gap_param_from_unit(&e->p[p], u[p]);
     rw_gap_trace t;
+    double t0 = now_s();
     int rc = rw_gap_simulate(f->case_path, &on, 1, f->r->ch, f->r->nch, f->cache, &t);
+    if (getenv("RW_GAP_DEBUG"))
+        fprintf(stderr, "gap run %s %g%s: %.2f s%s\n", e->name, on.v[0], e->np > 1 ? " .." : "", now_s() - t0,
+                rc ? " (failed)" : "");
     if (rc) return rc;
     model_matrix(&t, f->r->x, f->r->n_rows, f->r->nch, f->base, model);
     rw_gap_trace_free(&t);
@@ -664,7 +668,10 @@ int rw_gap_diagnose(const char *case_path, const rw_measured *m, const char *mpa
         rc = DYN_ENOMEM;
         goto fail;
     }
-#pragma omp parallel for schedule(dynamic) num_threads(nthreads)
+    /* one thread per fit even beyond the cores: the fits are long chains of dependent runs, and with
+     * three fits on two threads the third would run alone at the end with a core idle */
+    int fit_threads = nthreads > 1 && (int)nfit > nthreads ? (int)nfit : nthreads;
+#pragma omp parallel for schedule(dynamic) num_threads(fit_threads)
     for (size_t e = 0; e < nfit; e++) {
         rw_gap_candidate *c = &r->cand[e];
         if (c->failed) continue;

@@ -4,6 +4,7 @@
 #include "dyn/error.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -67,8 +68,9 @@ static int lowpass(rw_gap_trace *t)
     return 0;
 }
 
-/* attempt 0: the case's solver settings; 1: more Newton iterations per step; 2: also rtol / 5 (as the
- * campaign's retries: a fitted parameter can drive the run into a stiffer regime) */
+/* attempt 0: the case's solver settings; 1: more Newton iterations per step and rtol / 5 at once (the
+ * campaign's two retries in one: a fitted parameter can drive the run into a stiffer regime, and a run
+ * that fails costs up to a full run per attempt; the separate middle attempt rescued few runs) */
 static int simulate_once(const char *case_path, const rw_gap_on *on, size_t n_on, const rw_channel *ch, size_t nch,
                          dyn_table_cache *cache, rw_gap_trace *out, int attempt)
 {
@@ -90,7 +92,7 @@ static int simulate_once(const char *case_path, const rw_gap_on *on, size_t n_on
     c->options.dt_out_s = NAN;
     c->options.ds_out_m = RW_GAP_SAMPLE_M;
     if (attempt >= 1) c->options.max_nonlin_iters = 6;
-    if (attempt >= 2) c->options.rtol /= 5;
+    if (attempt >= 1) c->options.rtol /= 5;
     if (!rc) rc = dyn_sim_create(&sim, &c->vehicle, &c->track, &c->options);
     collect_ctx cc = {ch, nch, 0, out, sim, c->track.flex.enabled, 0};
     if (!rc) rc = dyn_sim_run(sim, on_output, &cc);
@@ -106,8 +108,10 @@ int rw_gap_simulate(const char *case_path, const rw_gap_on *on, size_t n_on, con
                     dyn_table_cache *cache, rw_gap_trace *out)
 {
     int rc = DYN_ENUMERIC;
-    for (int attempt = 0; attempt < 3 && rc == DYN_ENUMERIC; attempt++)
+    for (int attempt = 0; attempt < 2 && rc == DYN_ENUMERIC; attempt++) {
         rc = simulate_once(case_path, on, n_on, ch, nch, cache, out, attempt);
+        if (rc && getenv("RW_GAP_DEBUG")) fprintf(stderr, "gap run: attempt %d failed: %.200s\n", attempt, dyn_error_message());
+    }
     return rc;
 }
 
