@@ -29,7 +29,8 @@ pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig) # released at the end of a report
 find_package(GSL REQUIRED)
-find_package(SUNDIALS REQUIRED COMPONENTS cvode nvecserial sunlinsoldense sunlinsolband sunmatrixdense sunmatrixband)
+find_package(SUNDIALS REQUIRED COMPONENTS cvode nvecserial sunlinsoldense sunlinsolband sunlinsolklu sunmatrixdense
+  sunmatrixband sunmatrixsparse)
 find_package(CGAL REQUIRED)
 find_library(MATH_LIB m)
 find_package(OpenMP REQUIRED COMPONENTS C)
@@ -46,7 +47,8 @@ add_library(dyn STATIC ${DYN_SOURCES})
 target_include_directories(dyn PUBLIC ${CMAKE_SOURCE_DIR}/libdyn/include PRIVATE ${CMAKE_SOURCE_DIR}/libdyn/src)
 target_compile_options(dyn PRIVATE ${RW_C_WARNINGS})
 target_link_libraries(dyn PUBLIC ZLIB::ZLIB GSL::gsl SUNDIALS::cvode SUNDIALS::nvecserial
-  SUNDIALS::sunlinsoldense SUNDIALS::sunlinsolband SUNDIALS::sunmatrixdense SUNDIALS::sunmatrixband ${MATH_LIB})
+  SUNDIALS::sunlinsoldense SUNDIALS::sunlinsolband SUNDIALS::sunlinsolklu SUNDIALS::sunmatrixdense
+  SUNDIALS::sunmatrixband SUNDIALS::sunmatrixsparse ${MATH_LIB})
 
 # libwear: wear laws, profile update, measurement; CGAL stays in libwear/src/geom_cgal.cpp
 file(GLOB WEAR_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/libwear/src/*.c ${CMAKE_SOURCE_DIR}/libwear/src/*.cpp)

@@ -29,7 +29,7 @@ static int read_output(const rw_ynode *m, dyn_sim_options *o)
 static int read_solver(const rw_ynode *m, dyn_sim_options *o)
 {
     static const char *const keys[] = {"rtol", "atol_mm", "h_max_s", "max_order", "jacobian", "max_steps", NULL};
-    static const char *const jac[] = {"dense", "band", NULL};
+    static const char *const jac[] = {"dense", "band", "sparse", NULL}; /* dyn_jacobian_mode order */
     int rc, j = (int)o->jacobian;
     long order = o->max_order;
     if ((rc = rw_yexpect_map(m, "solver"))) return rc;

@@ -3,7 +3,7 @@
 # Run as root (or with sudo available). Prints nothing when everything is already there.
 set -euo pipefail
 PKGS=(cmake build-essential pkg-config python3 valgrind
-      libsundials-dev libcgal-dev libgmp-dev libmpfr-dev zlib1g-dev libyaml-dev libgsl-dev
+      libsundials-dev libsuitesparse-dev libcgal-dev libgmp-dev libmpfr-dev zlib1g-dev libyaml-dev libgsl-dev
       libopenmpi-dev openmpi-bin libcairo2-dev libfontconfig-dev chromium)
 missing=()
 for p in "${PKGS[@]}"; do

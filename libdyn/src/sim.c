@@ -36,8 +36,10 @@
 #include <sundials/sundials_config.h>
 #include <sunlinsol/sunlinsol_band.h>
 #include <sunlinsol/sunlinsol_dense.h>
+#include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_band.h>
 #include <sunmatrix/sunmatrix_dense.h>
+#include <sunmatrix/sunmatrix_sparse.h>
 
 #include <math.h>
 #include <stdio.h>
@@ -122,6 +124,8 @@ struct dyn_sim {
     N_Vector y, ewt, tmpv;
     SUNMatrix A;
     SUNLinearSolver LS;
+    /* sparsity pattern of the Jacobian (DYN_JAC_SPARSE): CSC column pointers and row indices */
+    sunindextype *jp_col, *jp_row;
     /* outputs */
     dyn_sim_sample *samples;
     size_t nsamp, capsamp;
@@ -698,6 +702,50 @@ int dyn_sim_inject_failure(dyn_sim *S, double s_m)
 /* Colored difference-quotient Jacobian: a wheelset's states only act on its own block and its bogie's,
  * a bogie's on its wheelsets, itself and the carbody; so the columns of blocks that share no neighbour
  * are perturbed together. */
+/* block ids: 0..3 ws, 4..5 bogies, 6 carbody (+ speed states if any); neighbours of each block (the
+ * rows its states act on: wheelsets through the primary suspension on their bogie, bogies through the
+ * secondary on the carbody) */
+static const int jac_nbr[7][4] = {{0, 4, -1, -1}, {1, 4, -1, -1}, {2, 5, -1, -1}, {3, 5, -1, -1},
+                                  {4, 0, 1, 6},   {5, 2, 3, 6},   {6, 4, 5, -1}};
+
+/* Block of state j (-1: a speed state). */
+static int state_block(const dyn_sim *S, int j)
+{
+    for (int b = 0; b < S->nblk; b++)
+        if (j >= S->blk_start[b] && j < S->blk_start[b] + S->blk_len[b]) return b;
+    return -1;
+}
+
+/* 1 if the Jacobian may have an entry at (row r, column j): r in a neighbour block of j's block, a
+ * speed row, or any row of a speed column. */
+static int jac_entry(const dyn_sim *S, int r, int j)
+{
+    int bj = state_block(S, j), br = state_block(S, r);
+    if (bj < 0 || br < 0) return 1;
+    for (int nb = 0; nb < 4 && jac_nbr[bj][nb] >= 0; nb++)
+        if (jac_nbr[bj][nb] == br) return 1;
+    return 0;
+}
+
+/* CSC sparsity pattern of the Jacobian (rows sorted within each column). */
+static int jac_pattern(dyn_sim *S)
+{
+    size_t nnz = 0;
+    for (int j = 0; j < S->N; j++)
+        for (int r = 0; r < S->N; r++) nnz += (size_t)jac_entry(S, r, j);
+    S->jp_col = malloc((size_t)(S->N + 1) * sizeof *S->jp_col);
+    S->jp_row = malloc(nnz * sizeof *S->jp_row);
+    if (!S->jp_col || !S->jp_row) return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
+    sunindextype k = 0;
+    for (int j = 0; j < S->N; j++) {
+        S->jp_col[j] = k;
+        for (int r = 0; r < S->N; r++)
+            if (jac_entry(S, r, j)) S->jp_row[k++] = r;
+    }
+    S->jp_col[S->N] = k;
+    return 0;
+}
+
 static int cv_jac(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *user, N_Vector t1, N_Vector t2, N_Vector t3)
 {
     dyn_sim *S = user;
@@ -705,12 +753,15 @@ static int cv_jac(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *use
     double *yy = N_VGetArrayPointer(y), *f0 = N_VGetArrayPointer(fy), *f1 = N_VGetArrayPointer(t1);
     double *w = N_VGetArrayPointer(t2);
     CVodeGetErrWeights(S->cv, t2);
-    SUNMatZero(J);
-    /* block ids: 0..3 ws, 4..5 bogies, 6 carbody (+ speed states if any) */
+    int sparse = SUNMatGetID(J) == SUNMATRIX_SPARSE;
+    SUNMatZero(J); /* (for a sparse matrix this clears the pattern too) */
+    if (sparse) {
+        /* the fixed pattern (CVODE's I - gamma J keeps it: every diagonal entry is in it) */
+        memcpy(SM_INDEXPTRS_S(J), S->jp_col, (size_t)(S->N + 1) * sizeof *S->jp_col);
+        memcpy(SM_INDEXVALS_S(J), S->jp_row, (size_t)S->jp_col[S->N] * sizeof *S->jp_row);
+    }
     static const int groups[4][3] = {{0, 5, -1}, {2, 4, -1}, {1, 3, -1}, {6, -1, -1}};
-    /* neighbours of each block (rows it acts on) */
-    static const int nbr[7][4] = {{0, 4, -1, -1}, {1, 4, -1, -1}, {2, 5, -1, -1}, {3, 5, -1, -1},
-                                  {4, 0, 1, 6},   {5, 2, 3, 6},   {6, 4, 5, -1}};
+    const int (*nbr)[4] = jac_nbr;
     int ngroups = 4;
     double inc[4];
     for (int gi = 0; gi < ngroups + (S->iS >= 0 ? 1 : 0); gi++) {
@@ -738,7 +789,16 @@ static int cv_jac(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *use
             S->n_jac_rhs++;
             for (int c = 0; c < nc; c++) yy[cols[c]] -= inc[c];
             if (rc) return rc;
-            for (int c = 0; c < nc; c++) {
+            for (int c = 0; c < nc && sparse; c++) {
+                /* the same entries as the dense branch below, in pattern order */
+                int j = cols[c];
+                for (sunindextype k = S->jp_col[j]; k < S->jp_col[j + 1]; k++) {
+                    int r = (int)S->jp_row[k];
+                    int speed_row = S->iS >= 0 && r >= S->iS && r < S->iS + 2 && cblk[c] >= 0;
+                    SM_DATA_S(J)[k] = speed_row && c != 0 ? 0.0 : (f1[r] - f0[r]) / inc[c];
+                }
+            }
+            for (int c = 0; c < nc && !sparse; c++) {
                 int j = cols[c], bk = cblk[c];
                 if (bk < 0) {
                     for (int r = 0; r < S->N; r++) SM_ELEMENT_D(J, r, j) = (f1[r] - f0[r]) / inc[c];
@@ -802,6 +862,7 @@ void dyn_sim_free(dyn_sim *S)
     if (S->cv) CVodeFree(&S->cv);
     if (S->LS) SUNLinSolFree(S->LS);
     if (S->A) SUNMatDestroy(S->A);
+    free(S->jp_col), free(S->jp_row);
     if (S->y) N_VDestroy(S->y);
     if (S->ewt) N_VDestroy(S->ewt);
     if (S->tmpv) N_VDestroy(S->tmpv);
@@ -1197,6 +1258,8 @@ int dyn_sim_run(dyn_sim *S, dyn_sim_callback cb, void *user)
     if (S->cv) CVodeFree(&S->cv);
     if (S->LS) SUNLinSolFree(S->LS), S->LS = NULL;
     if (S->A) SUNMatDestroy(S->A), S->A = NULL;
+    free(S->jp_col), free(S->jp_row);
+    S->jp_col = S->jp_row = NULL;
     if (S->y) N_VDestroy(S->y), S->y = NULL;
     if (S->ewt) N_VDestroy(S->ewt), S->ewt = NULL;
     if (S->tmpv) N_VDestroy(S->tmpv), S->tmpv = NULL;
@@ -1274,11 +1337,19 @@ int dyn_sim_run(dyn_sim *S, dyn_sim_callback cb, void *user)
         /* banded storage would not gain over the colored dense Jacobian below; the colored one is
          * used for BAND_DQ (fewer RHS calls), the CVODE internal DQ for DENSE_DQ */
     }
-    S->A = SUNDenseMatrix(S->N, S->N, S->ctx);
-    S->LS = SUNLinSol_Dense(S->y, S->A, S->ctx);
+    if (S->opt.jacobian == DYN_JAC_SPARSE) {
+        /* the states couple only through neighbouring bodies: a sparse LU (KLU) of I - gamma J costs
+         * a fraction of the dense one, which took half of the run time */
+        if (!S->jp_col && (rc = jac_pattern(S))) return rc;
+        S->A = SUNSparseMatrix(S->N, S->N, S->jp_col[S->N], CSC_MAT, S->ctx);
+        S->LS = S->A ? SUNLinSol_KLU(S->y, S->A, S->ctx) : NULL;
+    } else {
+        S->A = SUNDenseMatrix(S->N, S->N, S->ctx);
+        S->LS = SUNLinSol_Dense(S->y, S->A, S->ctx);
+    }
     if (!S->A || !S->LS || CVodeSetLinearSolver(S->cv, S->LS, S->A) != CV_SUCCESS)
         return dyn_error_set(DYN_ENUMERIC, NULL, 0, "CVODE linear solver set-up failed");
-    if (S->opt.jacobian == DYN_JAC_BAND_DQ) CVodeSetJacFn(S->cv, cv_jac);
+    if (S->opt.jacobian != DYN_JAC_DENSE_DQ) CVodeSetJacFn(S->cv, cv_jac);
     double dt = S->opt.dt_out_s;
     if (isnan(dt)) dt = S->opt.ds_out_m / (S->opt.v_kmh / 3.6);
     if (!(dt > 0)) return dyn_error_set(DYN_EINPUT, NULL, 0, "sim: output interval must be > 0");

@@ -52,7 +52,8 @@ void dyn_table_cache_free(dyn_table_cache *c);
 
 typedef enum {
     DYN_JAC_DENSE_DQ = 0,  /* CVODE's internal difference quotients, dense matrix */
-    DYN_JAC_BAND_DQ = 1    /* banded DQ with the bandwidth of the state ordering (fewer RHS calls) */
+    DYN_JAC_BAND_DQ = 1,   /* difference quotients by groups of uncoupled bodies (fewer RHS calls), dense LU */
+    DYN_JAC_SPARSE = 2     /* the same quotients into the bodies' sparsity pattern, sparse LU (KLU) */
 } dyn_jacobian_mode;
 
 typedef struct {
