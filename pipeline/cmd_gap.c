@@ -475,9 +475,12 @@ static int cmd_diagnose(int argc, char **argv)
             if (!c->fitted) continue;
             printf("  %zu. %-17s held-out RMS %.3f -> %.3f, shrink %5.1f %%  (", i + 1, c->effect->name,
                    c->heldout_rms_before, c->heldout_rms_after, 100 * c->shrink);
-            for (int p = 0; p < c->effect->np; p++)
-                printf("%s%s %.4g +- %.2g", p ? ", " : "", c->effect->p[p].name, c->v[p], c->sd[p]);
-            printf(")\n");
+            for (int p = 0; p < c->effect->np; p++) {
+                printf("%s%s %.4g", p ? ", " : "", c->effect->p[p].name, c->v[p]);
+                if (c->sd[p] > 0) printf(" +- %.2g", c->sd[p]);
+                else printf(" (1-sigma not available)");
+            }
+            printf(")%s%s\n", c->message[0] ? "; " : "", c->message[0] ? c->message : "");
         }
         printf("%s\n", r->significant ? "significant: the leading effect explains the gap"
                                       : "no significant effect: none of the candidates explains the gap");

@@ -258,6 +258,14 @@ static int fit_candidate(const fit_ctx *f, rw_gap_candidate *c, int max_iter, do
                 train_vector(f, model, fp[p]);
                 for (size_t k = 0; k < ntr; k++) fp[p][k] = -(fp[p][k] - fv[k]) / h; /* d model / du, normalised */
             }
+            if (rc && rc != DYN_ENOMEM) {
+                /* the model fails on both sides of the point: keep the best point found so far (the
+                 * grid's or an accepted step's) instead of losing the fit; its 1-sigma stays at the
+                 * last Jacobian (zero if none: reported as unavailable) */
+                snprintf(c->message, sizeof c->message, "local refinement stopped: %s", dyn_error_message());
+                rc = 0;
+                break;
+            }
             if (rc) break;
             need_fd = 0;
         }

@@ -12,4 +12,7 @@ output:
   interval_m: 0.5
 contact:
   creep_model: polach
+solver:
+  jacobian: sparse          # sparse LU (KLU): the gap diagnosis runs this case ~85 times; on this
+                            # locomotive case a run is ~1.7x cheaper than with band (docs/performance.md)
 seed: 1
