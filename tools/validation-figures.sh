@@ -61,43 +61,7 @@ keep "$tmp/sim/plots/sim_forces" sim_metro_r100_forces
 "$R" campaign "$root/tests/data/missions/short.yaml" --out "$tmp/camp" --distance 4 > /dev/null 2>&1
 keep "$tmp/camp/plots/campaign_wear_rates" campaign_short_wear_rates
 keep "$tmp/camp/plots/campaign_wear_zones" campaign_short_wear_zones
-python3 - "$tmp/camp" "$tmp/conservation.csv" <<'PY'
-import csv, gzip, sys
-d, outp = sys.argv[1], sys.argv[2]
-def pts(path):
-    out, on = [], False
-    for l in open(path):
-        t = l.split('!')[0].strip()
-        if t.startswith('point.begin'): on = True; continue
-        if t.startswith('point.end'): on = False; continue
-        if on and t: a = t.split(); out.append((float(a[0]), float(a[1])))
-    return out
-def area(a, b):
-    poly = a + b[::-1]; s = 0.0
-    for i in range(len(poly)):
-        (y1, z1), (y2, z2) = poly[i], poly[(i + 1) % len(poly)]; s += y1 * z2 - y2 * z1
-    return abs(s) / 2
-hist = list(csv.DictReader(open(d + '/history.csv')))
-rows_out = []
-for k in range(1, len(hist)):
-    km = float(hist[k]['step_km'])
-    rows = list(csv.DictReader(gzip.open(d + '/profiles/step%04d_wear_rates.csv.gz' % k, 'rt')))
-    for prof in sorted({r['profile'] for r in rows}):
-        ext = 'prw' if prof.startswith('ws') else 'prr'
-        rate = sum(float(r['rate_mm_per_km']) for r in rows if r['profile'] == prof) * 0.2 * km
-        a = area(pts(d + '/profiles/step%04d_%s.%s' % (k - 1, prof, ext)), pts(d + '/profiles/step%04d_%s.%s' % (k, prof, ext)))
-        rows_out.append(('wheels' if ext == 'prw' else 'rails', a, rate))
-hi = max(max(a, r) for _, a, r in rows_out) * 1.05
-with open(outp, 'w') as f:
-    f.write('# Wear-rate conservation: area removed per step from the profile files vs the dynamics\' wear rates\n')
-    f.write('# panel 1: every profile and wear step of the short campaign; x = area between the profiles of steps k-1 and k [mm2]; '
-            'y = step_km x sum of rate x cell width [mm2]\n')
-    f.write('panel,kind,series,x,y\n')
-    f.write('1,line,reference (equal areas),0,0\n1,line,reference (equal areas),%g,%g\n' % (hi, hi))
-    for g in ('wheels', 'rails'):
-        for s, a, r in rows_out:
-            if s == g: f.write('1,markers,%s,%.6g,%.6g\n' % (g, a, r))
-PY
+python3 "$root/tools/wear_conservation.py" "$tmp/camp" --plot-csv "$tmp/conservation.csv" > /dev/null
 "$R" plot "$tmp/conservation.csv" --out "$tmp/conservation" --size 900x600 > /dev/null
 keep "$tmp/conservation" wear_rate_conservation
 

@@ -102,36 +102,15 @@ PY
 # two polylines, whose unworn ends coincide) equals step_km x the sum over curve classes of the
 # rates x cell width. The rates come from the dynamics' contact patches, the areas from the profile
 # files after smoothing and the update: two different paths to the same removed material.
-python3 - "$D" <<'PY' && ok || bad "wear rates do not add up to the removed area"
-import csv, gzip, sys
-d = sys.argv[1]
-def pts(path):
-    out, on = [], False
-    for l in open(path):
-        t = l.split('!')[0].strip()
-        if t.startswith('point.begin'): on = True; continue
-        if t.startswith('point.end'): on = False; continue
-        if on and t: a = t.split(); out.append((float(a[0]), float(a[1])))
-    return out
-def area(a, b):
-    poly = a + b[::-1]; s = 0.0
-    for i in range(len(poly)):
-        (y1, z1), (y2, z2) = poly[i], poly[(i + 1) % len(poly)]; s += y1 * z2 - y2 * z1
-    return abs(s) / 2
-hist = list(csv.DictReader(open(d + '/history.csv')))
-checked = 0
-for k in range(1, len(hist)):
-    km = float(hist[k]['step_km'])
-    rows = list(csv.DictReader(gzip.open(d + '/profiles/step%04d_wear_rates.csv.gz' % k, 'rt')))
-    assert rows and all(float(r['rate_mm_per_km']) > 0 for r in rows)
-    for prof in sorted({r['profile'] for r in rows}):
-        ext = 'prw' if prof.startswith('ws') else 'prr'
-        rate = sum(float(r['rate_mm_per_km']) for r in rows if r['profile'] == prof) * 0.2 * km
-        a = area(pts(d + '/profiles/step%04d_%s.%s' % (k - 1, prof, ext)), pts(d + '/profiles/step%04d_%s.%s' % (k, prof, ext)))
-        assert rate > 0 and abs(a / rate - 1) < 0.01, (k, prof, a, rate)
-        checked += 1
-print('wear-rate area checks:', checked)
-assert checked >= 4 * 12
+python3 - "$D" "$RW_SOURCE_DIR/tools" <<'PY' && ok || bad "wear rates do not add up to the removed area"
+import sys
+sys.path.insert(0, sys.argv[2])
+from wear_conservation import checks
+rows = checks(sys.argv[1])
+for k, prof, a, rate in rows:
+    assert rate > 0 and abs(a / rate - 1) < 0.01, (k, prof, a, rate)
+print('wear-rate area checks:', len(rows))
+assert len(rows) >= 4 * 12
 PY
 
 # contact geometry: the new wheelset on new rails is symmetric, so delta-r is odd in y and the left
