@@ -44,7 +44,8 @@ static void params_text(const rw_kv *kv, int i, char *buf, size_t n)
         snprintf(sdkey, sizeof sdkey, "ranking[%d].params_sd.%s", i, name);
         double v = strtod(kv->value[k], NULL), sd = num(kv, sdkey);
         len += (size_t)snprintf(buf + len, n - len, "%s%s = %.4g", len ? ", " : "", name, v);
-        if (isfinite(sd) && len + 32 < n) len += (size_t)snprintf(buf + len, n - len, " +- %.2g", sd);
+        if (isfinite(sd) && sd > 0 && len + 32 < n) len += (size_t)snprintf(buf + len, n - len, " +- %.2g", sd);
+        else if (len + 32 < n) len += (size_t)snprintf(buf + len, n - len, " (1-sigma not available)");
     }
 }
 
