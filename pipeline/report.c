@@ -569,6 +569,15 @@ static int j_value(jparser *j, const char *prefix, int depth)
     return j->rc;
 }
 
+double rw_kv_num(const rw_kv *kv, const char *key, double def)
+{
+    const char *v = rw_kv_get(kv, key);
+    char *end;
+    if (!v) return def;
+    double x = strtod(v, &end);
+    return (end != v && *end == 0) ? x : def;
+}
+
 int rw_kv_read_json(rw_kv *kv, const char *path)
 {
     memset(kv, 0, sizeof *kv);

@@ -81,6 +81,8 @@ int rw_kv_read_json(rw_kv *kv, const char *path);
 void rw_kv_free(rw_kv *kv);
 /* Value of key, NULL if absent. */
 const char *rw_kv_get(const rw_kv *kv, const char *key);
+/* Value of key as a number; def if absent or not a number. */
+double rw_kv_num(const rw_kv *kv, const char *key, double def);
 
 /* 1 if dir/name exists as a regular file. */
 int rw_report_has_file(const char *dir, const char *name);

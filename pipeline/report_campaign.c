@@ -197,15 +197,6 @@ static int choose_steps(const rw_table *h, int steps[3], double km[3])
     return n;
 }
 
-static double kv_num(const rw_kv *kv, const char *key, double def)
-{
-    const char *v = rw_kv_get(kv, key);
-    char *end;
-    if (!v) return def;
-    double x = strtod(v, &end);
-    return (end != v && *end == 0) ? x : def;
-}
-
 /* Wheel names present in the history (ws1_left ...), in column order. */
 static int wheel_names(const rw_table *h, char names[][24], int max)
 {
@@ -422,10 +413,10 @@ int rw_report_build_campaign(rw_report *r, const char *dir)
         rw_kv_free(&kv);
         return rc;
     }
-    double lim[3] = {kv_num(&kv, "limits.Sh_max_mm", 36.0), kv_num(&kv, "limits.Sd_min_mm", 22.0),
-                     kv_num(&kv, "limits.qR_min_mm", 6.5)};
-    double interval = kv_num(&kv, "reprofiling_interval_km", NAN);
-    double distance = kv_num(&kv, "distance_km", NAN);
+    double lim[3] = {rw_kv_num(&kv, "limits.Sh_max_mm", 36.0), rw_kv_num(&kv, "limits.Sd_min_mm", 22.0),
+                     rw_kv_num(&kv, "limits.qR_min_mm", 6.5)};
+    double interval = rw_kv_num(&kv, "reprofiling_interval_km", NAN);
+    double distance = rw_kv_num(&kv, "distance_km", NAN);
     const char *lw = rw_kv_get(&kv, "limiting_wheel"), *lp = rw_kv_get(&kv, "limiting_parameter");
     if (!lw) lw = "none";
     if (!lp) lp = "none";
@@ -438,22 +429,22 @@ int rw_report_build_campaign(rw_report *r, const char *dir)
     else rw_report_rowf(r, "reprofiling interval [km]", "not reached within %.0f km", distance);
     rw_report_row(r, "limiting parameter", lp);
     rw_report_row(r, "limiting wheel", lw);
-    double projected = kv_num(&kv, "projected_interval_km", NAN);
+    double projected = rw_kv_num(&kv, "projected_interval_km", NAN);
     if (!isfinite(interval) && isfinite(projected)) {
         const char *pp = rw_kv_get(&kv, "projected_limiting_parameter"), *pw = rw_kv_get(&kv, "projected_limiting_wheel");
         rw_report_rowf(r, "projected interval [km]", "%.0f (%s on %s; linear trend of %.0f-%.0f km, extrapolated)",
-                       projected, pp ? pp : "?", pw ? pw : "?", kv_num(&kv, "projection_basis_km[0]", NAN),
-                       kv_num(&kv, "projection_basis_km[1]", NAN));
+                       projected, pp ? pp : "?", pw ? pw : "?", rw_kv_num(&kv, "projection_basis_km[0]", NAN),
+                       rw_kv_num(&kv, "projection_basis_km[1]", NAN));
     }
     rw_report_rowf(r, "limits [mm]", "Sh <= %.1f, Sd >= %.1f, qR >= %.1f", lim[0], lim[1], lim[2]);
-    double rail_km = kv_num(&kv, "rail_limit_km", NAN);
+    double rail_km = rw_kv_num(&kv, "rail_limit_km", NAN);
     if (isfinite(rail_km))
         rw_report_rowf(r, "rail limit reached [km]", "%.0f (%s of %s; limits W1 %.1f, W3 %.1f mm)", rail_km,
                        rw_kv_get(&kv, "rail_limit_parameter"), rw_kv_get(&kv, "rail_limit_rail"),
-                       kv_num(&kv, "limits.W1_max_mm", 0), kv_num(&kv, "limits.W3_max_mm", 0));
+                       rw_kv_num(&kv, "limits.W1_max_mm", 0), rw_kv_num(&kv, "limits.W3_max_mm", 0));
     else if (rw_kv_get(&kv, "rail_limit_km"))
         rw_report_rowf(r, "rail limit reached [km]", "not reached (limits W1 %.1f, W3 %.1f mm)",
-                       kv_num(&kv, "limits.W1_max_mm", 0), kv_num(&kv, "limits.W3_max_mm", 0));
+                       rw_kv_num(&kv, "limits.W1_max_mm", 0), rw_kv_num(&kv, "limits.W3_max_mm", 0));
     if (isfinite(distance)) rw_report_rowf(r, "distance run [km]", "%.1f", distance);
     if ((v = rw_kv_get(&kv, "steps"))) rw_report_row(r, "wear steps", v);
     if ((v = rw_kv_get(&kv, "cases"))) rw_report_row(r, "dynamics cases per step", v);

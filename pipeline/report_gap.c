@@ -21,15 +21,6 @@ int rw_report_detect_gap(const char *dir)
     return rw_report_has_file(dir, "summary.json") && rw_report_has_file(dir, "traces.csv.gz");
 }
 
-static double num(const rw_kv *kv, const char *key)
-{
-    const char *v = rw_kv_get(kv, key);
-    char *end;
-    if (!v) return NAN;
-    double x = strtod(v, &end);
-    return end != v && *end == 0 ? x : NAN;
-}
-
 /* "a=1.5 +- 0.02, b=..." of ranking[i].params (and params_sd). */
 static void params_text(const rw_kv *kv, int i, char *buf, size_t n)
 {
@@ -42,7 +33,7 @@ static void params_text(const rw_kv *kv, int i, char *buf, size_t n)
         const char *name = kv->key[k] + L;
         char sdkey[256];
         snprintf(sdkey, sizeof sdkey, "ranking[%d].params_sd.%s", i, name);
-        double v = strtod(kv->value[k], NULL), sd = num(kv, sdkey);
+        double v = strtod(kv->value[k], NULL), sd = rw_kv_num(kv, sdkey, NAN);
         len += (size_t)snprintf(buf + len, n - len, "%s%s = %.4g", len ? ", " : "", name, v);
         if (isfinite(sd) && sd > 0 && len + 32 < n) len += (size_t)snprintf(buf + len, n - len, " +- %.2g", sd);
         else if (len + 32 < n) len += (size_t)snprintf(buf + len, n - len, " (1-sigma not available)");
@@ -60,7 +51,7 @@ static int bars(rw_axes *a, const rw_kv *kv, const char *list, const char *name_
         snprintf(k1, sizeof k1, "%s[%d].%s", list, n, name_key);
         snprintf(k2, sizeof k2, "%s[%d].share", list, n);
         const char *label = rw_kv_get(kv, k1);
-        double share = num(kv, k2);
+        double share = rw_kv_num(kv, k2, NAN);
         if (!label || !isfinite(share)) break;
         double x[2] = {0, 100 * share}, y[2] = {-n, -n};
         rw_style st = RW_STYLE_INIT;
@@ -118,7 +109,7 @@ static int traces_figure(rw_report *r, const char *dir, const rw_kv *kv, const c
         snprintf(k1, sizeof k1, "where[%d].channel", i);
         snprintf(k2, sizeof k2, "where[%d].wheelset", i);
         const char *type = rw_kv_get(kv, k1);
-        double ws = num(kv, k2);
+        double ws = rw_kv_num(kv, k2, NAN);
         if (!type || !isfinite(ws)) break;
         int dup = 0;
         for (int q = 0; q < np; q++) dup |= !strcmp(types[q], type);
@@ -184,8 +175,8 @@ int rw_report_build_gap(rw_report *r, const char *dir)
     rw_report_row(r, "verdict", significant ? "significant: the leading effect explains the gap"
                                             : "no significant effect: none of the candidates explains the gap");
     rw_report_rowf(r, "alignment", "lag %.2f m; %.0f values used, %.0f missing, %.0f outliers removed",
-                   num(&kv, "alignment.lag_m"), num(&kv, "alignment.values_used"), num(&kv, "alignment.missing"),
-                   num(&kv, "alignment.outliers_removed"));
+                   rw_kv_num(&kv, "alignment.lag_m", NAN), rw_kv_num(&kv, "alignment.values_used", NAN), rw_kv_num(&kv, "alignment.missing", NAN),
+                   rw_kv_num(&kv, "alignment.outliers_removed", NAN));
     for (int i = 0; i < 16; i++) {
         char k[64], key[96], pt[600];
         snprintf(k, sizeof k, "ranking[%d].effect", i);
@@ -196,7 +187,7 @@ int rw_report_build_gap(rw_report *r, const char *dir)
         snprintf(key, sizeof key, "%d. %s", i + 1, e);
         if (!fitted || strcmp(fitted, "true")) {
             snprintf(k, sizeof k, "ranking[%d].signature", i);
-            rw_report_rowf(r, key, "not fitted (signature %.2f)", num(&kv, k));
+            rw_report_rowf(r, key, "not fitted (signature %.2f)", rw_kv_num(&kv, k, NAN));
             continue;
         }
         params_text(&kv, i, pt, sizeof pt);
@@ -204,11 +195,11 @@ int rw_report_build_gap(rw_report *r, const char *dir)
         snprintf(kb, sizeof kb, "ranking[%d].heldout_rms_before", i);
         snprintf(ka, sizeof ka, "ranking[%d].heldout_rms_after", i);
         snprintf(ks, sizeof ks, "ranking[%d].shrink", i);
-        rw_report_rowf(r, key, "held-out RMS %.3f -> %.3f, shrink %.1f %%; %s", num(&kv, kb), num(&kv, ka),
-                       100 * num(&kv, ks), pt);
+        rw_report_rowf(r, key, "held-out RMS %.3f -> %.3f, shrink %.1f %%; %s", rw_kv_num(&kv, kb, NAN), rw_kv_num(&kv, ka, NAN),
+                       100 * rw_kv_num(&kv, ks, NAN), pt);
     }
     if ((v = rw_kv_get(&kv, "runs"))) rw_report_row(r, "dynamics runs", v);
-    double wall = num(&kv, "wall_s");
+    double wall = rw_kv_num(&kv, "wall_s", NAN);
     if (isfinite(wall)) rw_report_rowf(r, "wall time [s]", "%.0f", wall);
     if ((v = rw_kv_get(&kv, "version"))) rw_report_row(r, "railwear version", v);
 
@@ -216,12 +207,12 @@ int rw_report_build_gap(rw_report *r, const char *dir)
     const char *zone = rw_kv_get(&kv, "where_by_zone[0].zone"), *chan = rw_kv_get(&kv, "where_by_channel[0].channel");
     if (significant && lead)
         snprintf(head, sizeof head, "The gap is explained by %s: held-out RMS shrinks by %.0f %% once it is fitted.", lead,
-                 100 * num(&kv, "ranking[0].shrink"));
+                 100 * rw_kv_num(&kv, "ranking[0].shrink", NAN));
     else snprintf(head, sizeof head, "No significant effect: none of the candidate effects explains the gap.");
     rc = rw_report_headline(r, head);
     if (rc == 0 && zone && chan) {
         snprintf(head, sizeof head, "Where: %.0f %% of the residual lies in the zone '%s'; channel type %s carries %.0f %%.",
-                 100 * num(&kv, "where_by_zone[0].share"), zone, chan, 100 * num(&kv, "where_by_channel[0].share"));
+                 100 * rw_kv_num(&kv, "where_by_zone[0].share", NAN), zone, chan, 100 * rw_kv_num(&kv, "where_by_channel[0].share", NAN));
         rc = rw_report_headline(r, head);
     }
     rw_figure *f = NULL;
