@@ -532,6 +532,10 @@ static int wear_step(const rw_mission *m, const rw_campaign_opts *o, int step, c
                               m->freeze_rails ? NULL : (const wear_dist *const *)rd, m->freeze_rails ? 0 : pr->n_rails,
                               &sto, remaining_km, step_km, &lim);
     *by = wear_step_limit_name(lim);
+    if (rc == 0 && o->fixed_step_km > 0) {
+        *step_km = fmin(o->fixed_step_km, remaining_km);
+        *by = *step_km < o->fixed_step_km ? "remaining" : "fixed";
+    }
     /* updates */
     wear_update_opts uo = WEAR_UPDATE_OPTS_INIT;
     for (int k = 0; rc == 0 && k < DYN_VEH_NWS; k++)
@@ -620,7 +624,7 @@ int rw_campaign_run(const rw_mission *m, const rw_campaign_opts *o, rw_campaign_
             for (int s = 0; rc == 0 && s < 2; s++) rc = dyn_profile_copy(&cur.wheel[k][s], m->wheel0[k][s]);
         cur.n_rails = m->is_route ? 0 : 2 * m->n_classes;
         if (cur.n_rails > RW_CKPT_MAX_RAILS) rc = dyn_error_set(DYN_EINPUT, m->path, 0, "too many curve classes");
-        for (size_t i = 0; rc == 0 && i < cur.n_rails; i++) rc = dyn_profile_copy(&cur.rail[i], m->rail0);
+        for (size_t i = 0; rc == 0 && i < cur.n_rails; i++) rc = dyn_profile_copy(&cur.rail[i], m->rail_start ? m->rail_start : m->rail0);
     }
     if (rc == 0 && o->mpi_rank == 0 && !o->resume) {
         created = !file_exists(o->out_dir);
@@ -635,8 +639,8 @@ int rw_campaign_run(const rw_mission *m, const rw_campaign_opts *o, rw_campaign_
         char row[65536];
         rc = history_row(m, &cur, 0, 0.0, 0.0, "start", wprev, zero_depth, row, sizeof row);
         if (rc == 0) rc = rw_checkpoint_add_row(&ck, row);
-        if (rc == 0) rc = write_step_profiles(o->out_dir, 0, &cur, m);
-        if (rc == 0) rc = write_contact_geometry(o->out_dir, 0, 0.0, &cur, m);
+        if (rc == 0 && !o->history_only) rc = write_step_profiles(o->out_dir, 0, &cur, m);
+        if (rc == 0 && !o->history_only) rc = write_contact_geometry(o->out_dir, 0, 0.0, &cur, m);
         if (rc == 0) rc = write_history(hist_path, header, &ck);
     }
     while (rc == 0 && ck.distance_km < total_km * (1 - 1e-12) && ck.step < m->max_steps &&
@@ -647,7 +651,7 @@ int rw_campaign_run(const rw_mission *m, const rw_campaign_opts *o, rw_campaign_
         char rates_path[4400];
         snprintf(rates_path, sizeof rates_path, "%s/step%04d_wear_rates.csv.gz", prof_dir, ck.step + 1);
         rc = wear_step(m, o, ck.step + 1, &cur, law, total_km - ck.distance_km, &next, &step_km, &by, depth,
-                       o->mpi_rank == 0 ? rates_path : NULL);
+                       o->mpi_rank == 0 && !o->history_only ? rates_path : NULL);
         wear_wheel_params wnow[DYN_VEH_NWS][2];
         if (rc == 0) rc = measure_wheels(&next, wnow);
         if (rc) {
@@ -685,8 +689,8 @@ int rw_campaign_run(const rw_mission *m, const rw_campaign_opts *o, rw_campaign_
         rc = rw_checkpoint_add_row(&ck, row);
         if (rc == 0 && o->mpi_rank == 0) {
             /* profiles, history, then the checkpoint that makes the step count as finished */
-            rc = write_step_profiles(o->out_dir, ck.step, &cur, m);
-            if (rc == 0) rc = write_contact_geometry(o->out_dir, ck.step, ck.distance_km, &cur, m);
+            if (!o->history_only) rc = write_step_profiles(o->out_dir, ck.step, &cur, m);
+            if (rc == 0 && !o->history_only) rc = write_contact_geometry(o->out_dir, ck.step, ck.distance_km, &cur, m);
             if (rc == 0) rc = write_history(hist_path, header, &ck);
             for (int k = 0; rc == 0 && k < DYN_VEH_NWS; k++)
                 for (int s = 0; s < 2; s++) ck.wheel[k][s] = cur.wheel[k][s];

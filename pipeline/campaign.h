@@ -31,6 +31,11 @@ typedef struct {
      * track position S_M on as on a solver failure; fault_step 0: none */
     int fault_step, fault_case;
     double fault_s_m;
+    int history_only;    /* 1: no profiles, wear rates or contact geometry per step (history.csv,
+                          * summary.json and the checkpoint only: the gap diagnosis's model runs) */
+    double fixed_step_km; /* > 0: every wear step this long (the last one what remains), instead of the
+                           * mission's depth thresholds: the outcome at a given distance then varies
+                           * continuously with a fitted parameter (gap diagnosis); 0: adaptive */
 } rw_campaign_opts;
 
 typedef struct {

@@ -30,7 +30,7 @@ int rw_campaign_main(const char *cmd, const char *mission_path, const char *out,
 int rw_campaign_main(const char *cmd, const char *mission_path, const char *out, int resume, int threads,
                      double distance, int json)
 {
-    rw_campaign_opts o = {out, resume, threads, distance, isatty(2) && !json, 0, 1, 0, 0, NAN};
+    rw_campaign_opts o = {out, resume, threads, distance, isatty(2) && !json, 0, 1, 0, 0, NAN, 0, 0};
     const char *fault = getenv("RAILWEAR_FAULT_CASE"); /* test hook (campaign.h) */
     if (fault && sscanf(fault, "%d:%d:%lf", &o.fault_step, &o.fault_case, &o.fault_s_m) != 3) o.fault_step = 0;
 #ifdef RW_HAVE_MPI

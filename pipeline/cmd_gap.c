@@ -1,9 +1,11 @@
-/* railwear gap --measured DATA --case CASE.yaml --out DIR [--json] [--threads N]
- * railwear gap synth --case CASE.yaml --effect NAME[=VALUE,...] [--noise SIGMA] [--seed N] --out DATA
+/* railwear gap --measured DATA --case CASE.yaml|MISSION.yaml --out DIR [--json] [--threads N]
+ * railwear gap synth --case CASE.yaml|MISSION.yaml --effect NAME[=VALUE,...] [--noise SIGMA] [--seed N] --out DATA
  * railwear gap --list-effects [--json]
  * Sim-to-real gap diagnosis (gap_diagnose.h) and the pseudo-measured data to check it with. */
 #include "cli.h"
 #include "gap_diagnose.h"
+#include "gap_wear_model.h"
+#include "mission.h"
 #include "output_files.h"
 #include "plot.h"
 
@@ -17,21 +19,29 @@
 
 static const char help[] =
     "usage: railwear gap --measured DATA --case CASE.yaml --out DIR [--json] [--threads N] [--effects A,B,...]\n"
+    "       railwear gap --measured WEAR --case MISSION.yaml --out DIR [--wear-steps N] [...]\n"
     "       railwear gap synth --case CASE.yaml --effect NAME[=VALUE,...] [--effect ...] [--noise SIGMA]\n"
     "                          [--seed N] [--channels A,B,...] --out DATA\n"
+    "       railwear gap synth --case MISSION.yaml [--effect ...] [--noise SIGMA] [--seed N]\n"
+    "                          [--distance KM] [--visit-km KM] [--wear-steps N] [--channels A,B,...] --out DATA\n"
     "       railwear gap --list-effects [--json]\n"
     "\n"
     "Diagnoses where measured channels (DATA: CSV with a '# railwear-measured 1' header, docs/gap.md)\n"
     "depart from the dynamics of CASE, which unmodelled effect explains it and how far the gap shrinks\n"
     "on held-out stretches once that effect is fitted. Writes DIR/summary.json (where, ranking,\n"
     "significant), DIR/traces.csv.gz (measured, baseline, corrected per channel) and DIR/gap.svg/.png.\n"
+    "Wear outcomes (DATA with a distance_km axis: Sh, Sd, qR per wheel at workshop visits) are\n"
+    "diagnosed against the wear campaign of MISSION; the later distances are held out.\n"
+    "  --wear-steps N  equal wear steps of every campaign to the last measured distance (3)\n"
     "  --json          print summary.json to stdout\n"
     "  --threads N     runs in parallel (OpenMP; results do not depend on it)\n"
     "  --effects A,B   candidates to try (default: the whole library)\n"
     "synth writes pseudo-measured data from CASE with the effects switched on (no VALUE: a random\n"
     "magnitude within the bounds, from the seed), Gaussian noise of SIGMA times each channel's spread\n"
     "(0.02), a random track-position lag of up to 2 m, a few missing values and spikes. The file keeps\n"
-    "no trace of the effects. --list-effects prints the effects with their parameters and bounds.\n"
+    "no trace of the effects. For a MISSION synth runs the campaign to --distance (the mission's) and\n"
+    "writes Sh, Sd, qR of every wheel every --visit-km (a tenth of the distance) with noise, spikes\n"
+    "and missing values. --list-effects prints the effects with their parameters and bounds.\n"
     "exit: 0 ok, 1 runtime failure (solver), 2 bad input (message names file and line)\n";
 
 static void list_effects(int json)
@@ -98,10 +108,79 @@ static int parse_effect(const char *arg, dyn_rng *rng, rw_gap_on *on)
     return 0;
 }
 
+/* Drawn values of the effects, printed to the terminal only (never into the file). */
+static void print_drawn(const rw_gap_on *on, size_t n_on)
+{
+    for (size_t i = 0; i < n_on; i++)
+        for (int p = 0; p < on[i].effect->np; p++)
+            printf(" %s.%s=%.6g", on[i].effect->name, on[i].effect->p[p].name, on[i].v[p]);
+    if (!n_on) printf(" none");
+}
+
+/* Wear outcomes of a mission's campaign at workshop visits every visit_km, as a workshop measures
+ * them: Gaussian noise of noise x each outcome's spread (floored at the gauge resolution), 1 % gross
+ * errors of 6-10 spreads, 3 % wheels not measured at a visit. */
+static int synth_wear(const char *path, const rw_gap_on *on, size_t n_on, const rw_channel *ch, size_t nch,
+                      double distance_km, double visit_km, int wear_steps, double noise, dyn_rng *rng, const char *out)
+{
+    if (isnan(distance_km)) {
+        rw_mission *ms = NULL;
+        int rc = rw_mission_load(&ms, path);
+        if (rc) return rw_report_error("gap synth", rc);
+        distance_km = ms->distance_km;
+        rw_mission_free(ms);
+    }
+    if (isnan(visit_km)) visit_km = distance_km / 10;
+    size_t nv = (size_t)floor(distance_km / visit_km * (1 + 1e-12)) + 1;
+    if (nv < 3 || nv > 100000)
+        return rw_usage_error("gap synth", "--visit-km %g with --distance %g gives %zu visits (expected 3..100000)", visit_km,
+                              distance_km, nv);
+    double last = visit_km * (double)(nv - 1);
+    rw_gap_trace t;
+    /* the diagnosis's model: equal wear steps to the last visit */
+    int rc = rw_gap_wear_simulate(path, on, n_on, ch, nch, last, last / wear_steps, &t);
+    if (rc) return rw_report_error("gap synth", rc);
+    char names[RW_MEASURED_MAX_COLS][32];
+    const char *cols[RW_MEASURED_MAX_COLS];
+    for (size_t j = 0; j < nch; j++) rw_channel_name(&ch[j], names[j], sizeof names[j]), cols[j] = names[j];
+    rw_measured *m = NULL;
+    if ((rc = rw_measured_create(&m, "distance_km", cols, nch, nv))) {
+        rw_gap_trace_free(&t);
+        return rw_report_error("gap synth", rc);
+    }
+    rw_measured_add_meta(m, "case", path);
+    for (size_t i = 0; i < nv; i++) m->x[i] = visit_km * (double)i;
+    for (size_t j = 0; j < nch; j++) {
+        size_t hint = 0;
+        double s = 0, s2 = 0;
+        for (size_t i = 0; i < nv; i++) {
+            double v = rw_gap_trace_at(&t, j, m->x[i], &hint);
+            m->v[i * nch + j] = v, s += v, s2 += v * v;
+        }
+        double nn = (double)nv, sd = sqrt(fmax(0.0, (s2 - s * s / nn) / (nn - 1)));
+        sd = fmax(sd, rw_channel_scale_floor(ch[j].type));
+        for (size_t i = 0; i < nv; i++) {
+            double v = m->v[i * nch + j] + noise * sd * dyn_rng_normal(rng), u = dyn_rng_uniform(rng);
+            if (u < 0.01) v += (dyn_rng_uniform(rng) < 0.5 ? -1 : 1) * (6 + 4 * dyn_rng_uniform(rng)) * sd; /* gross error */
+            else if (u < 0.04) v = NAN; /* not measured */
+            m->v[i * nch + j] = v;
+        }
+    }
+    rw_gap_trace_free(&t);
+    rc = rw_measured_write(m, out);
+    rw_measured_free(m);
+    if (rc) return rw_report_error("gap synth", rc);
+    printf("%s: %zu wear outcomes x %zu visits (0-%g km); effects:", out, nch, nv, last);
+    print_drawn(on, n_on);
+    printf("; noise %.3g\n", noise);
+    return 0;
+}
+
 static int cmd_synth(int argc, char **argv)
 {
     const char *case_path = NULL, *out = NULL, *channels = NULL;
-    double noise = 0.02;
+    double noise = 0.02, distance_km = NAN, visit_km = NAN;
+    int wear_steps = RW_GAP_WEAR_STEPS;
     long seed = 1;
     rw_gap_on on[16];
     size_t n_on = 0;
@@ -119,6 +198,16 @@ static int cmd_synth(int argc, char **argv)
         } else if (!strcmp(a, "--noise")) {
             if (rw_parse_double(argv[++i], &noise) || noise < 0 || noise > 1)
                 return rw_usage_error("gap synth", "--noise: expected a number in [0, 1] (fraction of each channel's spread)");
+        } else if (!strcmp(a, "--distance") || !strcmp(a, "--visit-km")) {
+            double v;
+            if (rw_parse_double(argv[++i], &v) || !(v > 0) || v > 1e7)
+                return rw_usage_error("gap synth", "%s: expected a distance > 0 [km]", a);
+            *(a[2] == 'd' ? &distance_km : &visit_km) = v;
+        } else if (!strcmp(a, "--wear-steps")) {
+            double v;
+            if (rw_parse_double(argv[++i], &v) || v < 1 || v > 1000 || v != floor(v))
+                return rw_usage_error("gap synth", "--wear-steps: expected an integer 1..1000");
+            wear_steps = (int)v;
         } else if (!strcmp(a, "--seed")) {
             double v;
             if (rw_parse_double(argv[++i], &v) || v < 0 || v > 2147483647.0 || v != floor(v))
@@ -127,6 +216,12 @@ static int cmd_synth(int argc, char **argv)
         } else return rw_usage_error("gap synth", "unknown option %s", a);
     }
     if (!case_path || !out) return rw_usage_error("gap synth", "--case and --out are required");
+    int wear = 0;
+    int rcm = rw_gap_is_mission(case_path, &wear);
+    if (rcm) return rw_report_error("gap synth", rcm);
+    if (!wear && (!isnan(distance_km) || !isnan(visit_km) || wear_steps != RW_GAP_WEAR_STEPS))
+        return rw_usage_error("gap synth", "--distance, --visit-km and --wear-steps are for a mission (wear outcomes); %s is a case",
+                              case_path);
     dyn_rng rng;
     dyn_rng_seed(&rng, (uint64_t)seed * 2654435761u + 17u);
     for (size_t i = 0; i < n_eff; i++) {
@@ -140,9 +235,10 @@ static int cmd_synth(int argc, char **argv)
         char buf[8192];
         snprintf(buf, sizeof buf, "%s", channels);
         for (char *tok = strtok(buf, ","); tok; tok = strtok(NULL, ","))
-            if (nch == RW_MEASURED_MAX_COLS || rw_channel_parse(tok, &ch[nch++]))
-                return rw_usage_error("gap synth", "--channels: unknown channel '%s'", tok);
-    } else nch = rw_channel_all(ch, RW_MEASURED_MAX_COLS);
+            if (nch == RW_MEASURED_MAX_COLS || rw_channel_parse(tok, &ch[nch]) || rw_channel_is_wear(ch[nch++].type) != wear)
+                return rw_usage_error("gap synth", "--channels: unknown %s '%s'", wear ? "wear outcome" : "channel", tok);
+    } else nch = wear ? rw_channel_all_wear(ch, RW_MEASURED_MAX_COLS) : rw_channel_all(ch, RW_MEASURED_MAX_COLS);
+    if (wear) return synth_wear(case_path, on, n_on, ch, nch, distance_km, visit_km, wear_steps, noise, &rng, out);
     rw_gap_trace t;
     int rc = rw_gap_simulate(case_path, on, n_on, ch, nch, NULL, &t);
     if (rc) return rw_report_error("gap synth", rc);
@@ -187,10 +283,8 @@ static int cmd_synth(int argc, char **argv)
     if (rc) return rw_report_error("gap synth", rc);
     /* the drawn values go to the terminal only, never into the file */
     printf("%s: %zu channels x %zu rows; effects:", out, nch, rows);
-    for (size_t i = 0; i < n_on; i++)
-        for (int p = 0; p < on[i].effect->np; p++)
-            printf(" %s.%s=%.6g", on[i].effect->name, on[i].effect->p[p].name, on[i].v[p]);
-    printf("%s; lag %.3f m, noise %.3g\n", n_on ? "" : " none", lag, noise);
+    print_drawn(on, n_on);
+    printf("; lag %.3f m, noise %.3g\n", lag, noise);
     return 0;
 }
 
@@ -242,6 +336,7 @@ static int write_summary(rw_json *j, const rw_gap_result *r, const char *case_pa
     rw_json_key(j, "version"), rw_json_str(j, RAILWEAR_VERSION);
     rw_json_key(j, "case"), rw_json_str(j, case_path);
     rw_json_key(j, "measured"), rw_json_str(j, mpath);
+    rw_json_key(j, "data"), rw_json_str(j, r->wear ? "wear_outcomes" : "channels");
     rw_json_key(j, "alignment");
     rw_json_begin_object(j);
     rw_json_key(j, "lag_m"), rw_json_num(j, r->lag_m);
@@ -315,7 +410,7 @@ static int write_traces(const rw_gap_result *r, const char *path)
     rw_csvgz *w = NULL;
     int rc = cols && names ? 0 : DYN_ENOMEM;
     if (!rc) {
-        cols[0] = "s_m", cols[1] = "heldout";
+        cols[0] = r->wear ? "distance_km" : "s_m", cols[1] = "heldout";
         for (size_t j = 0; j < r->nch; j++) {
             char n[32];
             rw_channel_name(&r->ch[j], n, sizeof n);
@@ -378,7 +473,7 @@ static int write_plot(const rw_gap_result *r, const char *base)
         char name[32], yl[64];
         rw_channel_name(&r->ch[j], name, sizeof name);
         snprintf(yl, sizeof yl, "%s", name);
-        rw_axes_labels(a, name, q == np - 1 ? "track position of the carbody [m]" : NULL, yl);
+        rw_axes_labels(a, name, q != np - 1 ? NULL : r->wear ? "distance run [km]" : "track position of the carbody [m]", yl);
         const char *lab[3] = {"measured", "baseline", "corrected"};
         const double *src[3] = {r->meas, r->base, r->corr};
         for (int k = 0; k < 3 && !rc; k++) {
@@ -427,6 +522,11 @@ static int cmd_diagnose(int argc, char **argv)
             if (rw_parse_double(argv[++i], &v) || v < 1 || v > 256 || v != floor(v))
                 return rw_usage_error("gap", "--threads: expected an integer 1..256");
             opts.threads = (int)v;
+        } else if (!strcmp(a, "--wear-steps")) {
+            double v;
+            if (rw_parse_double(argv[++i], &v) || v < 1 || v > 1000 || v != floor(v))
+                return rw_usage_error("gap", "--wear-steps: expected an integer 1..1000");
+            opts.wear_steps = (int)v;
         } else return rw_usage_error("gap", "unknown option %s", a);
     }
     if (!mpath || !case_path || !out) return rw_usage_error("gap", "--measured, --case and --out are required");
@@ -456,8 +556,12 @@ static int cmd_diagnose(int argc, char **argv)
         if (!rc && json) fwrite(text, 1, len, stdout);
     }
     if (!rc && !json) {
-        printf("gap of %s: lag %.2f m, %zu values (%zu missing, %zu spikes removed), %d runs in %.0f s\n", case_path,
-               r->lag_m, r->n_values, r->n_missing, r->n_outliers, r->n_runs, r->wall_s);
+        if (r->wear)
+            printf("gap of %s (wear outcomes): %zu values (%zu missing, %zu outliers removed), %d campaigns in %.0f s\n",
+                   case_path, r->n_values, r->n_missing, r->n_outliers, r->n_runs, r->wall_s);
+        else
+            printf("gap of %s: lag %.2f m, %zu values (%zu missing, %zu spikes removed), %d runs in %.0f s\n", case_path,
+                   r->lag_m, r->n_values, r->n_missing, r->n_outliers, r->n_runs, r->wall_s);
         char names[32][32];
         double share[32];
         size_t nz = where_totals(r, 1, names, share, 32);
@@ -469,7 +573,7 @@ static int cmd_diagnose(int argc, char **argv)
         printf("\n");
         for (size_t i = 0; i < r->n_where && i < 5; i++)
             printf("  where: %-15s %-15s ws%d  %5.1f %% of the residual (bias %3.0f %%)\n", r->where[i].channel,
-                   r->where[i].zone, r->where[i].wheelset, 100 * r->where[i].share, 100 * r->where[i].bias_share);
+                   r->where[i].zone, r->where[i].wheelset + r->wear, 100 * r->where[i].share, 100 * r->where[i].bias_share);
         for (size_t i = 0; i < r->n_cand; i++) {
             const rw_gap_candidate *c = &r->cand[i];
             if (!c->fitted) continue;

@@ -1,5 +1,6 @@
 /* railwear pipeline — sim-to-real gap diagnosis (gap_diagnose.h; method and its limits in docs/gap.md). */
 #include "gap_diagnose.h"
+#include "gap_wear_model.h"
 
 #include "inputs.h"
 
@@ -26,7 +27,19 @@ typedef struct {
     const unsigned char *use; /* per value: 0 unused, 1 training, 2 held-out */
     const double *base;       /* baseline model values (fallback where a run has none) */
     dyn_table_cache *cache;   /* contact tables shared by all runs */
+    double distance_km;       /* wear outcomes: the campaigns run this far */
+    double fixed_step_km;     /* in wear steps of this length */
+    int grid1, grid2, golden; /* fit effort: grid points for one / per two parameters, golden-section steps */
 } fit_ctx;
+
+/* One run of the model with effects: a dynamics run of the case (channels along the track) or a wear
+ * campaign of the mission (wear outcomes). */
+static int model_run(const char *path, int wear, double distance_km, double fixed_step_km, const rw_gap_on *on,
+                     size_t n_on, const rw_channel *ch, size_t nch, dyn_table_cache *cache, rw_gap_trace *t)
+{
+    if (wear) return rw_gap_wear_simulate(path, on, n_on, ch, nch, distance_km, fixed_step_km, t);
+    return rw_gap_simulate(path, on, n_on, ch, nch, cache, t);
+}
 
 static int cmp_double(const void *a, const void *b)
 {
@@ -107,7 +120,7 @@ static int run_unit(const fit_ctx *f, const rw_gap_effect *e, const double *u, d
     for (int p = 0; p < e->np; p++) on.v[p] = rw_gap_param_from_unit(&e->p[p], u[p]);
     rw_gap_trace t;
     double t0 = now_s();
-    int rc = rw_gap_simulate(f->case_path, &on, 1, f->r->ch, f->r->nch, f->cache, &t);
+    int rc = model_run(f->case_path, f->r->wear, f->distance_km, f->fixed_step_km, &on, 1, f->r->ch, f->r->nch, f->cache, &t);
     if (getenv("RW_GAP_DEBUG"))
         fprintf(stderr, "gap run %s %g%s: %.2f s%s\n", e->name, on.v[0], e->np > 1 ? " .." : "", now_s() - t0,
                 rc ? " (failed)" : "");
@@ -174,7 +187,7 @@ static int fit_candidate(const fit_ctx *f, rw_gap_candidate *c, int max_iter, do
      * between flange and tread contact makes the residual jump, so a local method alone can stall
      * far from the answer. A run that fails (solver) counts as infinitely bad. */
     double cost = INFINITY;
-    int ng = np == 1 ? 10 : 4, npts = (np == 1 ? ng : ng * ng) + 1;
+    int ng = np == 1 ? f->grid1 : f->grid2, npts = (np == 1 ? ng : ng * ng) + 1;
     for (int st = 0; st < npts; st++) {
         double us[RW_GAP_MAX_PARAMS];
         if (st == npts - 1)
@@ -205,7 +218,7 @@ static int fit_candidate(const fit_ctx *f, rw_gap_candidate *c, int max_iter, do
         if (!rc && c1 < cost) cost = c1, u[0] = x1, memcpy(fv, fp[0], ntr * sizeof *fv), memcpy(best_model, model, nv * sizeof *model);
         double c2 = rc ? INFINITY : eval_cost(f, e, &x2, model, fp[0], ntr, c, &rc);
         if (!rc && c2 < cost) cost = c2, u[0] = x2, memcpy(fv, fp[0], ntr * sizeof *fv), memcpy(best_model, model, nv * sizeof *model);
-        for (int it = 0; it < 6 && !rc; it++) {
+        for (int it = 0; it < f->golden && !rc; it++) {
             if (c1 <= c2) {
                 hi = x2, x2 = x1, c2 = c1, x1 = hi - g * (hi - lo);
                 c1 = eval_cost(f, e, &x1, model, fp[0], ntr, c, &rc);
@@ -383,12 +396,14 @@ static const char *zone_label(const dyn_track_point *tp, char *buf, size_t n)
     return buf;
 }
 
+/* Groups: channel type x zone x wheelset; the zone is the track zone at the wheelset's position, or
+ * for wear outcomes the profile zone the parameter reflects. */
 static int where_decompose(rw_gap_result *r, const char *case_path, const double *ws_off)
 {
     rw_case *c = NULL;
-    int rc = rw_case_load(&c, case_path);
     dyn_track_model *tm = NULL;
-    if (!rc) rc = dyn_track_model_create(&tm, &c->track);
+    int rc = r->wear ? 0 : rw_case_load(&c, case_path);
+    if (!rc && !r->wear) rc = dyn_track_model_create(&tm, &c->track);
     if (rc) {
         rw_case_free(c);
         return rc;
@@ -409,8 +424,11 @@ static int where_decompose(rw_gap_result *r, const char *case_path, const double
             const rw_channel *ch = &r->ch[j];
             dyn_track_point tp;
             char zb[32];
-            if (dyn_track_model_at(tm, r->x[i] + ws_off[ch->ws], &tp)) continue;
-            const char *zone = zone_label(&tp, zb, sizeof zb), *type = rw_channel_type_name(ch->type);
+            const char *zone = rw_channel_profile_zone(ch->type), *type = rw_channel_type_name(ch->type);
+            if (!r->wear) {
+                if (dyn_track_model_at(tm, r->x[i] + ws_off[ch->ws], &tp)) continue;
+                zone = zone_label(&tp, zb, sizeof zb);
+            }
             size_t q = 0;
             while (q < ng && !(g[q].wheelset == ch->ws && !strcmp(g[q].zone, zone) && !strcmp(g[q].channel, type))) q++;
             if (q == ng) {
@@ -516,13 +534,22 @@ int rw_gap_diagnose(const char *case_path, const rw_measured *m, const char *mpa
 {
     *out = NULL;
     double t0 = now_s();
-    if (strcmp(m->axis, "s_m"))
-        return dyn_error_set(DYN_EINPUT, mpath, 0,
-                             "axis %s: only channel files along the track (s_m) are diagnosed; wear-outcome files "
-                             "(distance_km) are not supported yet",
-                             m->axis);
+    int wear = !strcmp(m->axis, "distance_km"), is_mission = 0;
+    if (!wear && strcmp(m->axis, "s_m"))
+        return dyn_error_set(DYN_EINPUT, mpath, 0, "axis %s: expected s_m (channels along the track) or distance_km "
+                             "(wear outcomes)", m->axis);
+    int rcm = rw_gap_is_mission(case_path, &is_mission);
+    if (rcm) return rcm;
+    if (wear != is_mission)
+        return dyn_error_set(DYN_EINPUT, case_path, 0,
+                             wear ? "the measured file %s holds wear outcomes (distance_km): --case must be a mission "
+                                    "(a campaign's input), not a dynamics case"
+                                  : "the measured file %s holds channels along the track (s_m): --case must be a "
+                                    "dynamics case, not a mission",
+                             mpath);
     rw_gap_result *r = calloc(1, sizeof *r);
     if (!r) return DYN_ENOMEM;
+    r->wear = wear;
     r->nch = m->n_cols, r->n_rows = m->n_rows;
     size_t nv = r->n_rows * r->nch;
     r->ch = calloc(r->nch, sizeof *r->ch);
@@ -543,7 +570,13 @@ int rw_gap_diagnose(const char *case_path, const rw_measured *m, const char *mpa
         goto fail;
     }
     for (size_t j = 0; j < r->nch; j++)
-        if (rw_channel_parse(m->col[j], &r->ch[j])) {
+        if (rw_channel_parse(m->col[j], &r->ch[j]) || rw_channel_is_wear(r->ch[j].type) != wear) {
+            if (wear) {
+                rc = dyn_error_set(DYN_EINPUT, mpath, 0, "column %zu: unknown wear outcome '%s' (expected wsN_left_Sh_mm, "
+                                   "wsN_right_Sd_mm, wsN_left_qR_mm, ...; N = 1..4, as in a campaign's history.csv)",
+                                   j + 2, m->col[j]);
+                goto fail;
+            }
             rc = dyn_error_set(DYN_EINPUT, mpath, 0,
                                "column %zu: unknown channel '%s' (expected wsK[L|R]_Y_N, _Q_N, wsK_sumY_N, wsK_y_mm, "
                                "wsK_aoa_mrad, wsK_gauge_dyn_mm, wsKL_rail_roll_mrad, wsKL_rail_dy_mm; K = 0..3)",
@@ -565,15 +598,26 @@ int rw_gap_diagnose(const char *case_path, const rw_measured *m, const char *mpa
         double dn = (double)n, var = n > 1 ? (s2 - s * s / dn) / (dn - 1) : 0;
         r->scale[j] = fmax(sqrt(fmax(var, 0)), fl);
     }
-    /* baseline and alignment */
-    if ((rc = rw_gap_simulate(case_path, NULL, 0, r->ch, r->nch, cache, &bt))) goto fail;
+    /* baseline and alignment (a wear history's distances are taken as they are) */
+    double x0 = m->n_rows ? m->x[0] : 0, x1 = m->n_rows ? m->x[m->n_rows - 1] : 0;
+    if (wear && !(x1 > 0)) {
+        rc = dyn_error_set(DYN_EINPUT, mpath, 0, "the wear outcomes need distances beyond 0 km");
+        goto fail;
+    }
+    /* wear outcomes: every campaign takes opts->wear_steps equal steps to the last measured distance,
+     * so that a fitted parameter does not move the step ends (an adaptive step would, and the outcome
+     * at a visit would jump with the parameter) */
+    double fixed_step_km = wear ? x1 / opts->wear_steps : 0.0;
+    if ((rc = model_run(case_path, wear, x1, fixed_step_km, NULL, 0, r->ch, r->nch, cache, &bt))) goto fail;
     r->n_runs++;
-    r->lag_m = estimate_lag(r, m->x, &bt, opts->max_lag_m);
+    r->lag_m = wear ? 0.0 : estimate_lag(r, m->x, &bt, opts->max_lag_m);
     for (size_t i = 0; i < r->n_rows; i++) r->x[i] = m->x[i] + r->lag_m;
     model_matrix(&bt, r->x, r->n_rows, r->nch, NULL, r->base);
-    double x0 = r->x[0];
+    x0 = r->x[0];
     for (size_t i = 0; i < r->n_rows; i++) {
-        r->heldout[i] = ((long)floor((r->x[i] - x0) / opts->block_m)) % 2 == 1;
+        /* held out: alternate track blocks, or the later distances of a wear history */
+        if (wear) r->heldout[i] = r->x[i] > x0 + opts->wear_train_fraction * (x1 - x0);
+        else r->heldout[i] = ((long)floor((r->x[i] - x0) / opts->block_m)) % 2 == 1;
         for (size_t j = 0; j < r->nch; j++) {
             size_t k = i * r->nch + j;
             if (isnan(r->meas[k])) continue;
@@ -585,16 +629,21 @@ int rw_gap_diagnose(const char *case_path, const rw_measured *m, const char *mpa
             r->n_values++;
         }
     }
-    if (r->n_values < 20) {
+    size_t nt = 0, nh = 0;
+    for (size_t k = 0; k < nv; k++) nt += use[k] == 1, nh += use[k] == 2;
+    if (r->n_values < (wear ? 6u : 20u) || !nt || !nh) {
         rc = dyn_error_set(DYN_EINPUT, mpath, 0,
-                           "only %zu measured values lie on the simulated stretch of %s (check the case and the s_m axis)",
-                           r->n_values, case_path);
+                           wear ? "only %zu measured values (%zu training, %zu held out: the later distances) for the "
+                                  "campaign of %s: give wear outcomes at several distances"
+                                : "only %zu measured values (%zu training, %zu held out) lie on the simulated stretch of "
+                                  "%s (check the case and the s_m axis)",
+                           r->n_values, nt, nh, case_path);
         goto fail;
     }
     if ((rc = where_decompose(r, case_path, bt.ws_offset_m))) goto fail;
 
     /* which: signatures of every effect at its probe and on the other side */
-    fit_ctx f = {case_path, r, use, r->base, cache};
+    fit_ctx f = {case_path, r, use, r->base, cache, x1, fixed_step_km, wear ? 6 : 10, wear ? 3 : 4, wear ? 4 : 6};
     double sse_t0, sse_h0;
     size_t nt0, nh0;
     residual_sse(&f, r->base, &sse_t0, &sse_h0, &nt0, &nh0);

@@ -10,7 +10,12 @@
  *      Levenberg-Marquardt on the training rows (alternate blocks of the track);
  *   4. how far: held-out RMS before/after and shrink 1 - after/before for the other blocks; the
  *      diagnosis is significant if the best penalised shrink reaches opts.min_shrink.
- * The diagnosis reads only the measured table and the case. */
+ * The diagnosis reads only the measured table and the case.
+ *
+ * Wear outcomes (a distance_km file: Sh, Sd, qR per wheel at workshop visits) are diagnosed against a
+ * mission instead of a case: every run is a wear campaign (gap_wear_model.h) to the last measured
+ * distance, there is no lag, the residual is split by wear parameter, profile zone and wheelset, and
+ * the later distances are held out (the fit must predict how the wear goes on). */
 #ifndef RW_GAP_DIAGNOSE_H
 #define RW_GAP_DIAGNOSE_H
 
@@ -30,8 +35,12 @@ typedef struct {
     int max_iter;         /* Levenberg-Marquardt iterations per candidate (8) */
     int threads;          /* OpenMP threads for the runs (0: default) */
     const char *effects;  /* comma-separated candidates (NULL: the whole library) */
+    double wear_train_fraction; /* wear outcomes: the distances up to this fraction of the measured
+                                 * span train, the later ones are held out (0.5) */
+    int wear_steps;       /* wear outcomes: equal wear steps of every campaign (RW_GAP_WEAR_STEPS) */
 } rw_gap_opts;
-#define RW_GAP_OPTS_INIT {20.0, 5.0, 0.15, 0.03, 3, 8, 0, NULL}
+#define RW_GAP_WEAR_STEPS 3
+#define RW_GAP_OPTS_INIT {20.0, 5.0, 0.15, 0.03, 3, 8, 0, NULL, 0.5, RW_GAP_WEAR_STEPS}
 
 typedef struct {
     char channel[24];    /* channel type, e.g. "gauge_dyn_mm" */
@@ -55,7 +64,8 @@ typedef struct {
 } rw_gap_candidate;
 
 typedef struct {
-    double lag_m;                 /* measured position + lag = model position */
+    int wear;                     /* 1: wear outcomes against distance (the axis is distance_km) */
+    double lag_m;                 /* measured position + lag = model position (0 for wear outcomes) */
     size_t n_rows, n_values, n_missing, n_outliers, n_outside;
     size_t nch;
     rw_channel *ch;

@@ -15,9 +15,9 @@
 static dyn_track_section *own_sections(rw_case *c)
 {
     size_t n = c->track.n_sections;
-    dyn_track_section *s = rw_store_block(&c->store, n * sizeof *s);
+    dyn_track_section *s = rw_store_block(&c->store, (n ? n : 1) * sizeof *s);
     if (!s) return NULL;
-    memcpy(s, c->track.sections, n * sizeof *s);
+    if (n) memcpy(s, c->track.sections, n * sizeof *s);
     c->track.sections = s;
     return s;
 }
@@ -175,6 +175,54 @@ const rw_gap_effect *rw_gap_effect_find(const char *name)
     for (size_t i = 0; i < rw_gap_n_effects; i++)
         if (!strcmp(rw_gap_effects[i].name, name)) return &rw_gap_effects[i];
     return NULL;
+}
+
+int rw_gap_apply_mission(const rw_gap_effect *e, rw_mission *m, const double *v)
+{
+    rw_case view;
+    memset(&view, 0, sizeof view);
+    view.path = m->path;
+    view.name = m->name;
+    view.vehicle = m->vehicle;
+    view.options = m->sim;
+    view.store = m->store; /* what the effect allocates belongs to the mission */
+    view.mu_flange_max = m->mu_flange;
+    const dyn_profile *rails[1] = {m->rail0};
+    if (m->is_route) view.track = m->route;
+    else {
+        dyn_track_init(&view.track);
+        view.track.gauge_mm = m->gauge_mm;
+        view.track.inclination_rad = m->incline_rad;
+        view.track.mu = m->mu, view.track.mu_flange = m->mu_flange;
+        view.track.flex = m->flex;
+        view.track.irregularity = m->irregularity;
+        view.track.rail_profiles = rails;
+        view.track.n_rail_profiles = 1;
+    }
+    double torque0 = m->vehicle.torque[0].mode == DYN_TORQUE_CONSTANT ? m->vehicle.torque[0].torque_Nm : 0.0;
+    int rc = e->apply(&view, v);
+    m->store = view.store;
+    if (rc) return rc;
+    m->vehicle = view.vehicle;
+    m->sim = view.options;
+    /* cases with a torque of their own (a traction share) replace the vehicle's: add the same extra */
+    double extra = (view.vehicle.torque[0].mode == DYN_TORQUE_CONSTANT ? view.vehicle.torque[0].torque_Nm : 0.0) - torque0;
+    for (size_t i = 0; i < m->n_cases; i++)
+        if (m->cases[i].torque_Nm != 0) m->cases[i].torque_Nm += extra;
+    if (m->is_route) {
+        m->route = view.track;
+        return 0;
+    }
+    m->gauge_mm = view.track.gauge_mm;
+    m->incline_rad = view.track.inclination_rad;
+    if (view.track.mu != m->mu || view.track.mu_flange != m->mu_flange) {
+        m->mu = view.track.mu, m->mu_flange = view.track.mu_flange;
+        for (size_t k = 0; k < m->n_classes; k++) m->classes[k].mu = m->mu, m->classes[k].mu_flange = m->mu_flange;
+    }
+    m->flex = view.track.flex;
+    m->irregularity = view.track.irregularity;
+    if (view.track.rail_profiles[0] != m->rail0) m->rail_start = view.track.rail_profiles[0];
+    return 0;
 }
 
 double rw_gap_param_from_unit(const rw_gap_param *p, double u)

@@ -6,6 +6,7 @@
 #define RW_GAP_EFFECTS_H
 
 #include "inputs.h"
+#include "mission.h"
 
 #include <stddef.h>
 
@@ -31,6 +32,12 @@ extern const rw_gap_effect rw_gap_effects[];
 extern const size_t rw_gap_n_effects;
 
 const rw_gap_effect *rw_gap_effect_find(const char *name);
+/* Applies effect e with values v to every case of a wear mission (the wear-outcome diagnosis): the
+ * effect's own apply on a case view of the mission (its vehicle, dynamics options and, for a
+ * statistical line, a track of the line's gauge, inclination, friction, flexibility, irregularity and
+ * rails), the changes copied back into the mission (friction into every curve class, an extra
+ * traction torque also into the cases that carry their own, a worn rail as the rails' start). */
+int rw_gap_apply_mission(const rw_gap_effect *e, rw_mission *m, const double *v);
 /* Parameter value <-> unit interval (linear or logarithmic in the bounds). */
 double rw_gap_param_from_unit(const rw_gap_param *p, double u);
 double rw_gap_param_to_unit(const rw_gap_param *p, double v);

@@ -175,12 +175,15 @@ static int read_limits(const rw_ynode *l, rw_mission *m)
 
 static int read_dynamics(const rw_ynode *d, rw_mission *m)
 {
-    static const char *const keys[] = {"creep_model", "rtol", "atol_mm", "output_interval_m", NULL};
+    static const char *const keys[] = {"creep_model", "rtol", "atol_mm", "output_interval_m", "jacobian", NULL};
     static const char *const creep[] = {"polach", "fastsim", "linear", NULL};
-    int rc, c = (int)m->sim.creep;
+    static const char *const jac[] = {"dense", "band", "sparse", NULL}; /* dyn_jacobian_mode order */
+    int rc, c = (int)m->sim.creep, j = (int)m->sim.jacobian;
     if ((rc = rw_yexpect_map(d, "dynamics")) || (rc = rw_ymap_check_keys(d, keys))) return rc;
     if ((rc = rw_yget_enum(d, "creep_model", RW_YOPTIONAL, creep, &c))) return rc;
     m->sim.creep = (dyn_creep_in_loop)c;
+    if ((rc = rw_yget_enum(d, "jacobian", RW_YOPTIONAL, jac, &j))) return rc;
+    m->sim.jacobian = (dyn_jacobian_mode)j;
     if ((rc = rw_yget_double(d, "rtol", RW_YOPTIONAL, RW_YRANGE_CLOSED(1e-8, 1e-2), &m->sim.rtol))) return rc;
     if ((rc = rw_yget_double(d, "atol_mm", RW_YOPTIONAL, RW_YRANGE_CLOSED(1e-8, 1.0), &m->sim.atol_mm))) return rc;
     return rw_yget_double(d, "output_interval_m", RW_YOPTIONAL, RW_YRANGE_CLOSED(0.01, 10.0), &m->sim.ds_out_m);
@@ -247,6 +250,9 @@ int rw_mission_load(rw_mission **out, const char *path)
     m->distance_km = 5000.0, m->stop_at_limit = 0, m->max_steps = 10000;
     m->law = RW_LAW_ARCHARD, m->wheel_step_mm = 0.1, m->rail_step_mm = 0.1, m->smooth_mm = 1.0;
     m->mgt_per_1000km = 1.0;
+    dyn_track plain;
+    dyn_track_init(&plain);
+    m->flex = plain.flex, m->irregularity = plain.irregularity;
     m->Sh_max_mm = 36.0, m->Sd_min_mm = 22.0, m->qR_min_mm = 6.5;
     int rc = file_crc(path, &m->crc);
     if (rc == 0) rc = rw_ydoc_load(&m->doc, path);
@@ -335,6 +341,7 @@ int rw_case_track(const rw_mission *m, const rw_case_spec *c, const dyn_profile 
     out->gauge_mm = m->gauge_mm;
     out->inclination_rad = m->incline_rad;
     out->mu = cl->mu, out->mu_flange = cl->mu_flange;
+    out->flex = m->flex, out->irregularity = m->irregularity;
     const dyn_profile **rails = rw_store_block(st, 2 * sizeof *rails);
     dyn_track_section *sec = rw_store_block(st, 5 * sizeof *sec);
     if (!rails || !sec) return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");

@@ -60,7 +60,13 @@ typedef struct {
     dyn_vehicle vehicle;       /* profiles replaced by the current ones at every step */
     const dyn_profile *wheel0[DYN_VEH_NWS][2];
     const dyn_profile *rail0;  /* upright rail head (inclination applied by the contact tables) */
+    const dyn_profile *rail_start; /* the rails' profile at the start (NULL: rail0); rail wear W1/W3 is
+                                    * still measured against rail0 (the gap diagnosis's worn_rail) */
     double incline_rad, gauge_mm, mu, mu_flange;
+    /* track extensions of every case of a statistical line (off unless an effect of the gap
+     * diagnosis switches them on: gap_effects.h) */
+    dyn_flex_track flex;
+    dyn_irregularity irregularity;
     /* line */
     int is_route;
     dyn_track route;           /* route mode */

@@ -67,13 +67,14 @@ static int bars(rw_axes *a, const rw_kv *kv, const char *list, const char *name_
 }
 
 /* Trace columns "<channel>_measured" that belong to where[i] (type and wheelset), the one with the
- * largest residual energy; -1 if none. */
-static int trace_column(const rw_table *t, const char *type, int ws, const int *taken, int ntaken)
+ * largest residual energy; -1 if none. Wear outcomes are named as in history.csv (ws1_left_Sd_mm:
+ * wheelsets from 1). */
+static int trace_column(const rw_table *t, const char *type, int ws, int wear, const int *taken, int ntaken)
 {
     int best = -1;
     double best_e = -1;
     char pre[32];
-    snprintf(pre, sizeof pre, "ws%d", ws);
+    snprintf(pre, sizeof pre, "ws%d", ws + wear);
     size_t lp = strlen(pre);
     for (size_t c = 0; c < t->ncol; c++) {
         const char *s = t->names[c];
@@ -81,6 +82,8 @@ static int trace_column(const rw_table *t, const char *type, int ws, const int *
         if (strncmp(s, pre, lp) || L < 9 || strcmp(s + L - 9, "_measured")) continue;
         const char *rest = s + lp;
         if (*rest == 'L' || *rest == 'R') rest++;
+        else if (wear && !strncmp(rest, "_left", 5)) rest += 5;
+        else if (wear && !strncmp(rest, "_right", 6)) rest += 6;
         if (*rest != '_' || strncmp(rest + 1, type, strlen(type)) || rest + 1 + strlen(type) != s + L - 9) continue;
         int dup = 0;
         for (int q = 0; q < ntaken; q++) dup |= taken[q] == (int)c;
@@ -102,7 +105,8 @@ static int traces_figure(rw_report *r, const char *dir, const rw_kv *kv, const c
     rw_table t;
     int rc = rw_table_read(&t, path);
     if (rc) return rc;
-    int cs = rw_table_col(&t, "s_m"), pick[MAX_TRACES], np = 0;
+    int cs = rw_table_col(&t, "s_m"), pick[MAX_TRACES], np = 0, wear = cs < 0;
+    if (wear) cs = rw_table_col(&t, "distance_km");
     char types[MAX_TRACES][48];
     for (int i = 0; cs >= 0 && np < MAX_TRACES && i < 64; i++) {
         char k1[64], k2[64];
@@ -114,7 +118,7 @@ static int traces_figure(rw_report *r, const char *dir, const rw_kv *kv, const c
         int dup = 0;
         for (int q = 0; q < np; q++) dup |= !strcmp(types[q], type);
         if (dup) continue;
-        int c = trace_column(&t, type, (int)ws, pick, np);
+        int c = trace_column(&t, type, (int)ws, wear, pick, np);
         if (c < 0) continue;
         snprintf(types[np], sizeof types[np], "%s", type);
         pick[np++] = c;
@@ -134,7 +138,7 @@ static int traces_figure(rw_report *r, const char *dir, const rw_kv *kv, const c
         char name[96];
         size_t L = strlen(t.names[c]) - 9;
         snprintf(name, sizeof name, "%.*s", (int)(L < 90 ? L : 90), t.names[c]);
-        rw_axes_labels(a, name, q == np - 1 ? "track position s [m]" : NULL, name);
+        rw_axes_labels(a, name, q != np - 1 ? NULL : wear ? "distance run [km]" : "track position s [m]", name);
         rw_axes_legend(a, RW_LEGEND_UPPER_RIGHT);
         if (t.nrow > 1) rw_axes_xlim(a, t.num[cs][0], t.num[cs][t.nrow - 1]);
         static const char *const lab[3] = {"measured", "baseline (model as given)", "corrected (fitted effect)"};
@@ -174,9 +178,15 @@ int rw_report_build_gap(rw_report *r, const char *dir)
     if ((v = rw_kv_get(&kv, "measured"))) rw_report_row(r, "measured data", v);
     rw_report_row(r, "verdict", significant ? "significant: the leading effect explains the gap"
                                             : "no significant effect: none of the candidates explains the gap");
-    rw_report_rowf(r, "alignment", "lag %.2f m; %.0f values used, %.0f missing, %.0f outliers removed",
-                   rw_kv_num(&kv, "alignment.lag_m", NAN), rw_kv_num(&kv, "alignment.values_used", NAN), rw_kv_num(&kv, "alignment.missing", NAN),
-                   rw_kv_num(&kv, "alignment.outliers_removed", NAN));
+    const char *data = rw_kv_get(&kv, "data");
+    if (data && !strcmp(data, "wear_outcomes"))
+        rw_report_rowf(r, "data", "wear outcomes against distance (later distances held out); %.0f values used, "
+                       "%.0f missing, %.0f outliers removed", rw_kv_num(&kv, "alignment.values_used", NAN),
+                       rw_kv_num(&kv, "alignment.missing", NAN), rw_kv_num(&kv, "alignment.outliers_removed", NAN));
+    else
+        rw_report_rowf(r, "alignment", "lag %.2f m; %.0f values used, %.0f missing, %.0f outliers removed",
+                       rw_kv_num(&kv, "alignment.lag_m", NAN), rw_kv_num(&kv, "alignment.values_used", NAN),
+                       rw_kv_num(&kv, "alignment.missing", NAN), rw_kv_num(&kv, "alignment.outliers_removed", NAN));
     for (int i = 0; i < 16; i++) {
         char k[64], key[96], pt[600];
         snprintf(k, sizeof k, "ranking[%d].effect", i);

@@ -1,0 +1,129 @@
+/* railwear pipeline — a campaign with effects as wear-outcome traces (gap_wear_model.h). */
+#define _XOPEN_SOURCE 700
+#include "gap_wear_model.h"
+
+#include "campaign.h"
+#include "yaml_doc.h"
+
+#include "dyn/error.h"
+
+#include <ftw.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+int rw_gap_is_mission(const char *path, int *is_mission)
+{
+    rw_ydoc *doc = NULL;
+    int rc = rw_ydoc_load(&doc, path);
+    if (rc) return rc;
+    const rw_ynode *root = rw_ydoc_root(doc);
+    *is_mission = root && (rw_ymap_get(root, "line") || rw_ymap_get(root, "route"));
+    rw_ydoc_free(doc);
+    return 0;
+}
+
+static int remove_entry(const char *path, const struct stat *sb, int flag, struct FTW *ftw)
+{
+    (void)sb, (void)flag, (void)ftw;
+    return remove(path);
+}
+
+/* The history's rows as a trace of the channels (columns named as rw_channel_name gives them). */
+static int read_history(const char *path, const rw_channel *ch, size_t nch, rw_gap_trace *out)
+{
+    FILE *f = fopen(path, "r");
+    if (!f) return dyn_error_set(DYN_EIO, path, 0, "cannot read the campaign history");
+    size_t cap = 1 << 16;
+    char *line = malloc(cap);
+    int *col = malloc((nch ? nch : 1) * sizeof *col), dcol = -1, rc = 0;
+    size_t rows_cap = 16;
+    out->s = malloc(rows_cap * sizeof *out->s);
+    out->v = malloc(rows_cap * (nch ? nch : 1) * sizeof *out->v);
+    if (!line || !col || !out->s || !out->v) rc = dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
+    double *vals = rc ? NULL : malloc(4096 * sizeof *vals);
+    if (!rc && !vals) rc = dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
+    for (size_t j = 0; j < nch; j++) col[j] = -1;
+    int lineno = 0;
+    while (!rc && fgets(line, (int)cap, f)) {
+        lineno++;
+        line[strcspn(line, "\r\n")] = '\0';
+        int k = 0;
+        if (lineno == 1) {
+            for (char *tok = strtok(line, ","); tok; tok = strtok(NULL, ","), k++) {
+                if (!strcmp(tok, "distance_km")) dcol = k;
+                for (size_t j = 0; j < nch; j++) {
+                    char name[48];
+                    rw_channel_name(&ch[j], name, sizeof name);
+                    if (!strcmp(tok, name)) col[j] = k;
+                }
+            }
+            for (size_t j = 0; j < nch && !rc; j++)
+                if (col[j] < 0) rc = dyn_error_set(DYN_EINPUT, path, 1, "the campaign history has no column for channel %zu", j);
+            if (dcol < 0 && !rc) rc = dyn_error_set(DYN_EINPUT, path, 1, "no distance_km column");
+            continue;
+        }
+        for (char *p = line, *e; k < 4096; k++) {
+            vals[k] = strtod(p, &e); /* the limited_by text column parses as 0 and is not used */
+            p = strchr(p, ',');
+            if (!p) {
+                k++;
+                break;
+            }
+            p++;
+        }
+        if (out->n == rows_cap) {
+            rows_cap *= 2;
+            double *s = realloc(out->s, rows_cap * sizeof *s);
+            if (s) out->s = s;
+            double *v = realloc(out->v, rows_cap * nch * sizeof *v);
+            if (v) out->v = v;
+            if (!s || !v) {
+                rc = dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
+                break;
+            }
+        }
+        if (dcol >= k) {
+            rc = dyn_error_set(DYN_EINPUT, path, lineno, "short history row");
+            break;
+        }
+        out->s[out->n] = vals[dcol];
+        for (size_t j = 0; j < nch; j++) out->v[out->n * nch + j] = col[j] < k ? vals[col[j]] : NAN;
+        out->n++;
+    }
+    fclose(f);
+    free(line), free(col), free(vals);
+    return rc;
+}
+
+int rw_gap_wear_simulate(const char *mission_path, const rw_gap_on *on, size_t n_on, const rw_channel *ch, size_t nch,
+                         double distance_km, double fixed_step_km, rw_gap_trace *out)
+{
+    memset(out, 0, sizeof *out);
+    out->nch = nch;
+    rw_mission *m = NULL;
+    int rc = rw_mission_load(&m, mission_path);
+    if (rc) return rc;
+    for (size_t i = 0; i < n_on && !rc; i++) {
+        rc = rw_gap_apply_mission(on[i].effect, m, on[i].v);
+        if (rc && rc != DYN_ENOMEM && !strstr(dyn_error_message(), "effect"))
+            rc = dyn_error_set(rc, mission_path, 0, "effect %s: %s", on[i].effect->name, dyn_error_message());
+    }
+    const char *tmp = getenv("TMPDIR");
+    char dir[4096], run[4200];
+    snprintf(dir, sizeof dir, "%s/railwear-gap-XXXXXX", tmp && *tmp ? tmp : "/tmp");
+    if (!rc && !mkdtemp(dir)) rc = dyn_error_set(DYN_EIO, dir, 0, "cannot create a temporary directory");
+    int made = !rc;
+    snprintf(run, sizeof run, "%s/run", dir);
+    if (!rc) {
+        rw_campaign_opts o = {run, 0, 1, distance_km, 0, 0, 1, 0, 0, NAN, 1, fixed_step_km};
+        rw_campaign_result res;
+        rc = rw_campaign_run(m, &o, &res);
+        if (!rc) rc = read_history(res.history_path, ch, nch, out);
+    }
+    if (made) nftw(dir, remove_entry, 16, FTW_DEPTH | FTW_PHYS);
+    rw_mission_free(m);
+    if (rc) rw_gap_trace_free(out);
+    return rc;
+}
