@@ -674,15 +674,23 @@ int rw_gap_diagnose(const char *case_path, const rw_measured *m, const char *mpa
         double *model = malloc(nv * sizeof *model);
         /* two signatures: at the probe and on the other side of the box (1 - u, or 0.35 further when
          * that is too close), because the response is not linear across the neutral value: raising
-         * the friction changes little where the contacts do not saturate, lowering it a lot */
-        for (int side = 0; side < 2; side++) {
+         * the friction changes little where the contacts do not saturate, lowering it a lot. For
+         * wear outcomes a two-parameter effect also gets the two mixed corners (probe of one, other
+         * side of the other): the diagonal runs move both parameters together (tread and flange
+         * friction), so a gap of one parameter alone (lubricated flanges) is only in the span of the
+         * mixed pair, which is scored as a pair (two-column least squares). */
+        int np = c->effect->np, nsig = wear && np == 2 ? 4 : 2;
+        double *dcol = malloc(4 * (nv ? nv : 1) * sizeof *dcol); /* scaled model - base per signature */
+        int have[4] = {0};
+        for (int side = 0; side < nsig; side++) {
             double u[RW_GAP_MAX_PARAMS];
-            for (int p = 0; p < c->effect->np; p++) {
+            for (int p = 0; p < np; p++) {
                 double up = rw_gap_param_to_unit(&c->effect->p[p], c->effect->p[p].probe), um = 1.0 - up;
                 if (fabs(um - up) < 0.3) um = up + (up < 0.5 ? 0.35 : -0.35);
-                u[p] = side ? um : up;
+                int other = side == 1 || (side == 2 && p == 1) || (side == 3 && p == 0);
+                u[p] = other ? um : up;
             }
-            int rce = model ? run_unit(&f, c->effect, u, model) : DYN_ENOMEM;
+            int rce = model && dcol ? run_unit(&f, c->effect, u, model) : DYN_ENOMEM;
             c->n_runs++;
             if (rce) {
                 if (side == 0 || c->failed) {
@@ -696,17 +704,38 @@ int rw_gap_diagnose(const char *case_path, const rw_measured *m, const char *mpa
                 continue;
             }
             c->failed = 0, c->message[0] = '\0';
+            have[side] = 1;
             /* share of the training residual explained by a multiple of (model - base) */
             double jr = 0, jj = 0;
             for (size_t k = 0; k < nv; k++) {
-                if (use[k] != 1) continue;
                 size_t j = k % r->nch;
-                double d = (model[k] - r->base[k]) / r->scale[j], res = (r->meas[k] - r->base[k]) / r->scale[j];
+                double d = (model[k] - r->base[k]) / r->scale[j];
+                dcol[side * nv + k] = use[k] == 1 && isfinite(d) ? d : 0.0;
+                if (use[k] != 1) continue;
+                double res = (r->meas[k] - r->base[k]) / r->scale[j];
                 jr += d * res, jj += d * d;
             }
             double sig = jj > 0 && sse_t0 > 0 ? jr * jr / (jj * sse_t0) : 0;
             if (sig > c->signature) c->signature = sig;
         }
+        if (nsig == 4 && have[2] && have[3] && sse_t0 > 0) {
+            /* the mixed pair: share explained by the best combination a d2 + b d3 */
+            double a11 = 0, a12 = 0, a22 = 0, g1 = 0, g2 = 0;
+            const double *d2 = dcol + 2 * nv, *d3 = dcol + 3 * nv;
+            for (size_t k = 0; k < nv; k++) {
+                if (use[k] != 1) continue;
+                double res = (r->meas[k] - r->base[k]) / r->scale[k % r->nch];
+                a11 += d2[k] * d2[k], a12 += d2[k] * d3[k], a22 += d3[k] * d3[k];
+                g1 += d2[k] * res, g2 += d3[k] * res;
+            }
+            double det = a11 * a22 - a12 * a12;
+            if (det > 1e-12 * a11 * a22 && det > 0) {
+                double c2 = (a22 * g1 - a12 * g2) / det, c3 = (a11 * g2 - a12 * g1) / det;
+                double sig = (c2 * g1 + c3 * g2) / sse_t0;
+                if (sig > c->signature) c->signature = fmin(sig, 1.0);
+            }
+        }
+        free(dcol);
         free(model);
     }
     if (err) {
