@@ -3,6 +3,7 @@
 #include "gap_wear_model.h"
 
 #include "campaign.h"
+#include "report.h"
 #include "yaml_doc.h"
 
 #include "dyn/error.h"
@@ -30,70 +31,28 @@ static int remove_entry(const char *path, const struct stat *sb, int flag, struc
     return remove(path);
 }
 
-/* The history's rows as a trace of the channels (columns named as rw_channel_name gives them). */
+/* The history's rows as a trace of the channels (columns named as rw_channel_name gives them), read
+ * by the report's CSV table reader. */
 static int read_history(const char *path, const rw_channel *ch, size_t nch, rw_gap_trace *out)
 {
-    FILE *f = fopen(path, "r");
-    if (!f) return dyn_error_set(DYN_EIO, path, 0, "cannot read the campaign history");
-    size_t cap = 1 << 16;
-    char *line = malloc(cap);
-    int *col = malloc((nch ? nch : 1) * sizeof *col), dcol = -1, rc = 0;
-    size_t rows_cap = 16;
-    out->s = malloc(rows_cap * sizeof *out->s);
-    out->v = malloc(rows_cap * (nch ? nch : 1) * sizeof *out->v);
-    if (!line || !col || !out->s || !out->v) rc = dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
-    double *vals = rc ? NULL : malloc(4096 * sizeof *vals);
-    if (!rc && !vals) rc = dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
-    for (size_t j = 0; j < nch; j++) col[j] = -1;
-    int lineno = 0;
-    while (!rc && fgets(line, (int)cap, f)) {
-        lineno++;
-        line[strcspn(line, "\r\n")] = '\0';
-        int k = 0;
-        if (lineno == 1) {
-            for (char *tok = strtok(line, ","); tok; tok = strtok(NULL, ","), k++) {
-                if (!strcmp(tok, "distance_km")) dcol = k;
-                for (size_t j = 0; j < nch; j++) {
-                    char name[48];
-                    rw_channel_name(&ch[j], name, sizeof name);
-                    if (!strcmp(tok, name)) col[j] = k;
-                }
-            }
-            for (size_t j = 0; j < nch && !rc; j++)
-                if (col[j] < 0) rc = dyn_error_set(DYN_EINPUT, path, 1, "the campaign history has no column for channel %zu", j);
-            if (dcol < 0 && !rc) rc = dyn_error_set(DYN_EINPUT, path, 1, "no distance_km column");
-            continue;
-        }
-        for (char *p = line, *e; k < 4096; k++) {
-            vals[k] = strtod(p, &e); /* the limited_by text column parses as 0 and is not used */
-            p = strchr(p, ',');
-            if (!p) {
-                k++;
-                break;
-            }
-            p++;
-        }
-        if (out->n == rows_cap) {
-            rows_cap *= 2;
-            double *s = realloc(out->s, rows_cap * sizeof *s);
-            if (s) out->s = s;
-            double *v = realloc(out->v, rows_cap * nch * sizeof *v);
-            if (v) out->v = v;
-            if (!s || !v) {
-                rc = dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
-                break;
-            }
-        }
-        if (dcol >= k) {
-            rc = dyn_error_set(DYN_EINPUT, path, lineno, "short history row");
-            break;
-        }
-        out->s[out->n] = vals[dcol];
-        for (size_t j = 0; j < nch; j++) out->v[out->n * nch + j] = col[j] < k ? vals[col[j]] : NAN;
-        out->n++;
+    rw_table t;
+    int rc = rw_table_read(&t, path);
+    if (rc) return rc;
+    int dcol = rw_table_col(&t, "distance_km");
+    if (dcol < 0) rc = dyn_error_set(DYN_EINPUT, path, 1, "no distance_km column");
+    out->n = t.nrow;
+    out->s = rc ? NULL : malloc((t.nrow ? t.nrow : 1) * sizeof *out->s);
+    out->v = rc ? NULL : malloc((t.nrow > 0 && nch > 0 ? t.nrow * nch : 1) * sizeof *out->v);
+    if (!rc && (!out->s || !out->v)) rc = dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
+    for (size_t i = 0; !rc && i < t.nrow; i++) out->s[i] = t.num[dcol][i];
+    for (size_t j = 0; !rc && j < nch; j++) {
+        char name[48];
+        rw_channel_name(&ch[j], name, sizeof name);
+        int c = rw_table_col(&t, name);
+        if (c < 0) rc = dyn_error_set(DYN_EINPUT, path, 1, "the campaign history has no column %s", name);
+        for (size_t i = 0; !rc && i < t.nrow; i++) out->v[i * nch + j] = t.num[c][i];
     }
-    fclose(f);
-    free(line), free(col), free(vals);
+    rw_table_free(&t);
     return rc;
 }
 
