@@ -68,6 +68,8 @@ for kind, effs, seed in datasets:
         g = subprocess.run([rw, 'gap', '--measured', meas, '--case', case, '--out', os.path.join(work, 'd%d' % seed),
                             '--json', '--threads', threads], capture_output=True, text=True)
         row['wall_s'] = round(time.time() - t0, 1)
+        if g.returncode < 0:  # killed (a stopped session): not a result; the next run repeats it
+            sys.exit('%s: diagnosis killed by signal %d; rerun to continue' % (did, -g.returncode))
         if g.returncode:
             row['error'] = 'gap: ' + g.stderr.strip()[:200]
         else:
