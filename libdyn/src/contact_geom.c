@@ -639,7 +639,7 @@ void dyn_gap_field_free(dyn_gap_field *f)
 }
 
 int dyn_gap_field_zones(const dyn_gap_field *f, int side, double y, double z_axle, double roll, double rail_dz,
-                        double eps, dyn_gap_zone *zones, int max_zones, int *n_zones)
+                        double eps, double prom_mm, dyn_gap_zone *zones, int max_zones, int *n_zones)
 {
     const dyn_contact_geom *g = f->g;
     *n_zones = 0;
@@ -664,7 +664,6 @@ int dyn_gap_field_zones(const dyn_gap_field *f, int side, double y, double z_axl
         gap[i] = (ga == HUGE_VAL || gb == HUGE_VAL) ? HUGE_VAL : ga + fr * (gb - ga) - dz - u[i] * roll + rail_dz;
     }
     /* runs of overlap, each split at its interior local maxima into basins */
-    enum { MAXB = 2 * DYN_CONTACT_MAX_POINTS };
     size_t i = 0;
     while (i < n && *n_zones < max_zones) {
         if (!(gap[i] < 0)) {
@@ -673,12 +672,11 @@ int dyn_gap_field_zones(const dyn_gap_field *f, int side, double y, double z_axl
         }
         size_t j = i;
         while (j < n && gap[j] < 0) j++;
-        /* the basins of the run [i, j): samples [lo, hi], deepest sample, depth, the overlap at the
-         * deeper of its two saddles (0 at the run's ends) and the neighbour across that saddle */
-        size_t blo[MAXB], bhi[MAXB], bdeep[MAXB];
-        double bdepth[MAXB], bsad[MAXB], bprom[MAXB];
-        int nb = 0, bnext[MAXB];
-        for (size_t lo = i; lo < j && nb < MAXB;) {
+        size_t run_deep = i;
+        for (size_t q = i; q < j; q++)
+            if (gap[q] < gap[run_deep]) run_deep = q;
+        size_t lo = i;
+        while (lo < j && *n_zones < max_zones) {
             size_t hi = lo + 1; /* basin [lo, hi]: up to the next local maximum or the run's end */
             while (hi < j && !(gap[hi] > gap[hi - 1] && (hi + 1 >= j || gap[hi] >= gap[hi + 1]))) hi++;
             if (hi >= j) hi = j - 1;
@@ -693,70 +691,52 @@ int dyn_gap_field_zones(const dyn_gap_field *f, int side, double y, double z_axl
                 double c2 = gap[deep + 1] - 2 * gap[deep] + gap[deep - 1], c1 = gap[deep + 1] - gap[deep - 1];
                 if (c2 > 0) depth = -(gap[deep] - c1 * c1 / (8 * c2));
             }
-            double sad_l = lo == i ? 0.0 : -gap[lo], sad_r = hi == j - 1 ? 0.0 : -gap[hi];
-            blo[nb] = lo, bhi[nb] = hi, bdeep[nb] = deep, bdepth[nb] = depth;
-            bsad[nb] = fmax(0.0, fmax(sad_l, sad_r));
-            bnext[nb] = sad_l >= sad_r ? nb - 1 : nb + 1; /* across the deeper saddle */
-            bprom[nb] = fmax(0.0, depth - bsad[nb]);
-            nb++;
+            double rim_l = lo == i ? 0.0 : gap[lo], rim_r = hi == j - 1 ? 0.0 : gap[hi];
+            double prom = fmin(rim_l, rim_r) - gap[deep];
+            double w = deep == run_deep || !(prom_mm > 0) ? 1.0 : fmin(1.0, prom / prom_mm);
+            if (w > 0 && depth > 0) {
+                /* Kik-Piotrowski centre of the virtual penetration eps*depth within the basin */
+                double cut = -(1.0 - eps) * depth, sw = 0, ss = 0;
+                size_t q0 = hi + 1, q1 = lo;
+                for (size_t q = lo; q <= hi; q++)
+                    if (gap[q] < cut) {
+                        sw += cut - gap[q], ss += (cut - gap[q]) * s_w[q];
+                        if (q0 > hi) q0 = q;
+                        q1 = q;
+                    }
+                double sref = sw > 0 ? ss / sw : s_w[deep];
+                /* lateral half-width of the virtual-penetration zone (ends interpolated to the cut) */
+                double half_w = 0;
+                if (q0 <= q1) {
+                    double sl = s_w[q0], sr = s_w[q1];
+                    if (q0 > lo && gap[q0 - 1] != gap[q0])
+                        sl -= (s_w[q0] - s_w[q0 - 1]) * (cut - gap[q0]) / (gap[q0 - 1] - gap[q0]);
+                    if (q1 < hi && gap[q1 + 1] != gap[q1])
+                        sr += (s_w[q1 + 1] - s_w[q1]) * (cut - gap[q1]) / (gap[q1 + 1] - gap[q1]);
+                    half_w = 0.5 * (sr - sl);
+                }
+                dyn_gap_zone *z = &zones[(*n_zones)++];
+                dyn_wheelset_pose p = {y, z_axle, roll, 0.0};
+                ws_frame fm;
+                make_frame(&p, &fm);
+                rail_map m = make_rail_map(g, side);
+                m.dz += rail_dz; /* the rail moved down by rail_dz */
+                fill_point(g, &fm, &m, side, sref, &z->geo);
+                z->overlap_mm = depth;
+                z->geo.gap_mm = -depth;
+                z->weight = w;
+                /* lateral relative curvature from the zone itself: a parabola g = B y^2 - delta gives
+                 * the virtual zone half-width sqrt(eps delta / B), so B = eps delta / w^2 reproduces B
+                 * for a Hertzian zone and bounds the patch width of a nearly conformal one, where the
+                 * profile curvatures nearly cancel */
+                double dn = depth * cos(z->geo.contact_angle_rad);
+                if (half_w > 3 * DYN_GAP_FIELD_MIN_HALF_W && eps > 0) {
+                    double B_zone = eps * dn / (half_w * half_w);
+                    if (B_zone > z->geo.B) z->geo.B = B_zone;
+                }
+            }
             if (hi >= j - 1) break;
             lo = hi;
-        }
-        for (int kb = 0; kb < nb && *n_zones < max_zones; kb++) {
-            size_t lo = blo[kb], hi = bhi[kb], deep = bdeep[kb];
-            double depth = bdepth[kb];
-            if (!(depth > 0)) continue;
-            /* Load share: basins joined by a saddle share the overlap above the saddle's level in
-             * proportion to their prominences, e = p + s p / (p + p_neighbour), and the zone carries
-             * the Hertz load of that penetration, weight (e / depth)^1.5. This is continuous when
-             * runs merge or split (s = 0: full weight), when a basin vanishes into its neighbour
-             * (p -> 0) and when two basins swap as the deepest: a rule that gave the deepest basin
-             * full weight and the others prominence / 0.02 mm made the load jump between them and
-             * let a trailing wheelset's spin, yaw and load run away (coach, R = 400 m, mu 0.475). */
-            int nbr = bnext[kb];
-            double pn = nbr >= 0 && nbr < nb ? bprom[nbr] : 0.0, p = bprom[kb], sd = bsad[kb];
-            double e = p + (p + pn > 0 ? sd * p / (p + pn) : 0.0);
-            double w = fmin(1.0, pow(fmax(0.0, e) / depth, 1.5));
-            if (!(w > 0)) continue;
-            /* Kik-Piotrowski centre of the virtual penetration eps*depth within the basin */
-            double cut = -(1.0 - eps) * depth, sw = 0, ss = 0;
-            size_t q0 = hi + 1, q1 = lo;
-            for (size_t q = lo; q <= hi; q++)
-                if (gap[q] < cut) {
-                    sw += cut - gap[q], ss += (cut - gap[q]) * s_w[q];
-                    if (q0 > hi) q0 = q;
-                    q1 = q;
-                }
-            double sref = sw > 0 ? ss / sw : s_w[deep];
-            /* lateral half-width of the virtual-penetration zone (ends interpolated to the cut) */
-            double half_w = 0;
-            if (q0 <= q1) {
-                double sl = s_w[q0], sr = s_w[q1];
-                if (q0 > lo && gap[q0 - 1] != gap[q0])
-                    sl -= (s_w[q0] - s_w[q0 - 1]) * (cut - gap[q0]) / (gap[q0 - 1] - gap[q0]);
-                if (q1 < hi && gap[q1 + 1] != gap[q1])
-                    sr += (s_w[q1 + 1] - s_w[q1]) * (cut - gap[q1]) / (gap[q1 + 1] - gap[q1]);
-                half_w = 0.5 * (sr - sl);
-            }
-            dyn_gap_zone *z = &zones[(*n_zones)++];
-            dyn_wheelset_pose pz = {y, z_axle, roll, 0.0};
-            ws_frame fm;
-            make_frame(&pz, &fm);
-            rail_map m = make_rail_map(g, side);
-            m.dz += rail_dz; /* the rail moved down by rail_dz */
-            fill_point(g, &fm, &m, side, sref, &z->geo);
-            z->overlap_mm = depth;
-            z->geo.gap_mm = -depth;
-            z->weight = w;
-            /* lateral relative curvature from the zone itself: a parabola g = B y^2 - delta gives
-             * the virtual zone half-width sqrt(eps delta / B), so B = eps delta / w^2 reproduces B
-             * for a Hertzian zone and bounds the patch width of a nearly conformal one, where the
-             * profile curvatures nearly cancel */
-            double dn = depth * cos(z->geo.contact_angle_rad);
-            if (half_w > 3 * DYN_GAP_FIELD_MIN_HALF_W && eps > 0) {
-                double B_zone = eps * dn / (half_w * half_w);
-                if (B_zone > z->geo.B) z->geo.B = B_zone;
-            }
         }
         i = j;
     }

@@ -127,13 +127,14 @@ int sim_table_build(sim_table *t, const dyn_profile *wl, const dyn_profile *wr, 
     return rc;
 }
 
+#define ZONE_PROMINENCE_MM 0.02 /* basins shallower than this below their rim enter partly weighted */
 
 int sim_field_side(const sim_table *t, int side, double y, double zw, double rl, double dzr, double kp_epsilon,
                    sim_side *out)
 {
     dyn_gap_zone z[2 * DYN_CONTACT_MAX_POINTS];
     int n = 0;
-    if (dyn_gap_field_zones(t->field, side, y, zw, rl, dzr, kp_epsilon, z, 2 * DYN_CONTACT_MAX_POINTS,
+    if (dyn_gap_field_zones(t->field, side, y, zw, rl, dzr, kp_epsilon, ZONE_PROMINENCE_MM, z, 2 * DYN_CONTACT_MAX_POINTS,
                             &n))
         return 1;
     out->z_axle = zw, out->roll = rl, out->n = n, out->has_geo = 1;

@@ -109,12 +109,9 @@ int dyn_contact_level(const dyn_contact_geom *g, double y_mm, double yaw_rad, do
  * vertical terms: gap(S) = g0(y - r0 roll, S) - (z_axle + r0) - u(S) roll + rail_dz, u the signed
  * lateral arm of the sample. Every basin of the gap below zero (a region between two local maxima) is
  * one contact zone: its penetration is the basin's deepest overlap and its reference point the
- * Kik-Piotrowski centre (eps as in dyn_contact_material). Basins joined by a saddle (one run of
- * overlap) share the overlap above the saddle's level s in proportion to their prominences p above
- * it: a zone's load is the Hertz load of e = p + s p / (p + p_neighbour), entered as the weight
- * (e / depth)^1.5, so that loads change continuously when zones merge or split, when a basin
- * vanishes into its neighbour and when two basins swap as the deepest (exact for runs of two
- * basins; for longer chains the neighbour is the one across the deeper saddle). The geometry of the reference point (contact angle,
+ * Kik-Piotrowski centre (eps as in dyn_contact_material); a basin whose prominence above its
+ * neighbour is small enters with a weight prominence / prominence_mm (< 1), so that loads change
+ * continuously when two zones merge or split. The geometry of the reference point (contact angle,
  * radius, curvatures) comes from the exact profile geometry at the pose; the lateral relative
  * curvature B is raised to eps*delta/w^2 (w the virtual zone's half-width) where the profiles are
  * nearly conformal, which bounds the Hertz patch width by the zone's. The field keeps a pointer to
@@ -131,8 +128,8 @@ int dyn_gap_field_create(dyn_gap_field **out, const dyn_contact_geom *g, double 
 void dyn_gap_field_free(dyn_gap_field *f);
 /* Contact zones of one side; returns DYN_EINVAL (message) if y is outside the field. */
 int dyn_gap_field_zones(const dyn_gap_field *f, int side, double y_mm, double z_axle_mm, double roll_rad,
-                        double rail_dz_mm, double kp_epsilon, dyn_gap_zone *zones, int max_zones,
-                        int *n_zones);
+                        double rail_dz_mm, double kp_epsilon, double prominence_mm, dyn_gap_zone *zones,
+                        int max_zones, int *n_zones);
 
 /* Smallest gap on one side for a pose (fast: no point details). */
 int dyn_contact_min_gap(const dyn_contact_geom *g, const dyn_wheelset_pose *pose, int side,
