@@ -8,6 +8,9 @@
 #
 #   bash bench/gap.sh [BUILD_DIR] [N] [THREADS]      (defaults: build, 5, 2)
 #
+# RW_BENCH_KINDS=one,none,two and RW_BENCH_EFFECTS=friction,traction restrict a run to some kinds of
+# datasets and to the single-effect datasets of some effects (default: all).
+#
 # Acceptance (docs/gap.md): true effect ranked first in >= 80 % of its datasets, median held-out
 # shrink >= 50 %; no effect: "no significant effect" in >= 80 %; two effects: both in the top three
 # in >= 70 %; one diagnosis <= 5 min.
@@ -47,9 +50,11 @@ f = open(out_csv, 'a', newline='')
 w = csv.DictWriter(f, fieldnames=fields)
 if new:
     w.writeheader()
+only_kinds = [k for k in os.environ.get('RW_BENCH_KINDS', '').split(',') if k]
+only_effects = [e for e in os.environ.get('RW_BENCH_EFFECTS', '').split(',') if e]
 for kind, effs, seed in datasets:
     did = '%s:%s:%d' % (kind, '+'.join(effs) or 'none', seed)
-    if did in done:
+    if did in done or (only_kinds and kind not in only_kinds) or (only_effects and kind == 'one' and effs[0] not in only_effects):
         continue
     rng = random.Random(seed)
     case = cases[seed % len(cases)]
