@@ -32,7 +32,7 @@ static int run(const char *label, const dyn_vehicle *v, const dyn_track *t, cons
 int main(int argc, char **argv)
 {
     gsl_set_error_handler_off();
-    double rtol = argc > 1 ? atof(argv[1]) : 1e-4;
+    double rtol = argc > 1 ? atof(argv[1]) : 1e-6; /* the library default */
     int order = argc > 2 ? atoi(argv[2]) : 5;
     int creep = argc > 3 ? atoi(argv[3]) : 0;
     dyn_profile *w = NULL, *r = NULL;

@@ -638,6 +638,74 @@ void dyn_gap_field_free(dyn_gap_field *f)
     free(f);
 }
 
+/* What dyn_gap_field_zones needs to turn samples [lo, hi] of its gap window into one zone. */
+typedef struct {
+    const dyn_contact_geom *g;
+    int side;
+    double y, z_axle, roll, rail_dz, eps;
+    const double *gap, *s_w;
+    size_t n;
+} zone_ctx;
+
+static void emit_zone(const zone_ctx *c, size_t lo, size_t hi, double w, dyn_gap_zone *zones, int *n_zones)
+{
+    const double *gap = c->gap, *s_w = c->s_w;
+    double eps = c->eps;
+    size_t deep = lo;
+    for (size_t q = lo; q <= hi; q++)
+        if (gap[q] < gap[deep]) deep = q;
+    double depth = -gap[deep];
+    if (deep > 0 && deep + 1 < c->n && gap[deep - 1] != HUGE_VAL && gap[deep + 1] != HUGE_VAL) {
+        /* parabola through the three samples: the overlap then varies smoothly with the pose
+         * instead of kinking whenever the deepest sample changes (which would cripple the
+         * integrator's step size) */
+        double c2 = gap[deep + 1] - 2 * gap[deep] + gap[deep - 1], c1 = gap[deep + 1] - gap[deep - 1];
+        if (c2 > 0) depth = -(gap[deep] - c1 * c1 / (8 * c2));
+    }
+    if (!(depth > 0)) return;
+    /* Kik-Piotrowski centre of the virtual penetration eps*depth within the zone */
+    double cut = -(1.0 - eps) * depth, sw = 0, ss = 0;
+    size_t q0 = hi + 1, q1 = lo;
+    for (size_t q = lo; q <= hi; q++)
+        if (gap[q] < cut) {
+            sw += cut - gap[q], ss += (cut - gap[q]) * s_w[q];
+            if (q0 > hi) q0 = q;
+            q1 = q;
+        }
+    double sref = sw > 0 ? ss / sw : s_w[deep];
+    /* lateral half-width of the virtual-penetration zone (ends interpolated to the cut) */
+    double half_w = 0;
+    if (q0 <= q1) {
+        double sl = s_w[q0], sr = s_w[q1];
+        if (q0 > lo && gap[q0 - 1] != gap[q0]) sl -= (s_w[q0] - s_w[q0 - 1]) * (cut - gap[q0]) / (gap[q0 - 1] - gap[q0]);
+        if (q1 < hi && gap[q1 + 1] != gap[q1]) sr += (s_w[q1 + 1] - s_w[q1]) * (cut - gap[q1]) / (gap[q1 + 1] - gap[q1]);
+        half_w = 0.5 * (sr - sl);
+    }
+    dyn_gap_zone *z = &zones[(*n_zones)++];
+    dyn_wheelset_pose p = {c->y, c->z_axle, c->roll, 0.0};
+    ws_frame fm;
+    make_frame(&p, &fm);
+    rail_map m = make_rail_map(c->g, c->side);
+    m.dz += c->rail_dz; /* the rail moved down by rail_dz */
+    fill_point(c->g, &fm, &m, c->side, sref, &z->geo);
+    z->overlap_mm = depth;
+    z->geo.gap_mm = -depth;
+    z->weight = w;
+    /* Lateral relative curvature from the zone itself: a parabola g = B y^2 - delta gives the
+     * virtual zone half-width sqrt(eps delta / B), so B = eps delta / w^2 reproduces B for a
+     * Hertzian zone and follows the real gap shape of a nearly conformal one, where the profile
+     * curvatures nearly cancel. It replaces the point's curvature once the zone is resolved by
+     * the wheel sampling (blended in between): the point's B jumps where the profiles' arcs meet,
+     * and in a conformal flange-root zone (metro, R = 100 m) those jumps made the patch width and
+     * the load flip from sample to sample (b 5.4 <-> 2 mm) and the integrator chatter. */
+    double dn = depth * cos(z->geo.contact_angle_rad);
+    if (eps > 0 && half_w > 2 * DYN_GAP_FIELD_MIN_HALF_W) {
+        double B_zone = eps * dn / (half_w * half_w);
+        double t = fmin(1.0, (half_w - 2 * DYN_GAP_FIELD_MIN_HALF_W) / (2 * DYN_GAP_FIELD_MIN_HALF_W));
+        z->geo.B = (1 - t) * z->geo.B + t * B_zone;
+    }
+}
+
 int dyn_gap_field_zones(const dyn_gap_field *f, int side, double y, double z_axle, double roll, double rail_dz,
                         double eps, double prom_mm, dyn_gap_zone *zones, int max_zones, int *n_zones)
 {
@@ -664,6 +732,7 @@ int dyn_gap_field_zones(const dyn_gap_field *f, int side, double y, double z_axl
         gap[i] = (ga == HUGE_VAL || gb == HUGE_VAL) ? HUGE_VAL : ga + fr * (gb - ga) - dz - u[i] * roll + rail_dz;
     }
     /* runs of overlap, each split at its interior local maxima into basins */
+    zone_ctx zc = {g, side, y, z_axle, roll, rail_dz, eps, gap, s_w, n};
     size_t i = 0;
     while (i < n && *n_zones < max_zones) {
         if (!(gap[i] < 0)) {
@@ -672,71 +741,44 @@ int dyn_gap_field_zones(const dyn_gap_field *f, int side, double y, double z_axl
         }
         size_t j = i;
         while (j < n && gap[j] < 0) j++;
-        size_t run_deep = i;
-        for (size_t q = i; q < j; q++)
-            if (gap[q] < gap[run_deep]) run_deep = q;
-        size_t lo = i;
-        while (lo < j && *n_zones < max_zones) {
+        enum { MAXB = 2 * DYN_CONTACT_MAX_POINTS };
+        size_t blo[MAXB], bhi[MAXB];
+        int nb = 0;
+        for (size_t lo = i; lo < j && nb < MAXB;) {
             size_t hi = lo + 1; /* basin [lo, hi]: up to the next local maximum or the run's end */
             while (hi < j && !(gap[hi] > gap[hi - 1] && (hi + 1 >= j || gap[hi] >= gap[hi + 1]))) hi++;
-            if (hi >= j) hi = j - 1;
-            size_t deep = lo;
-            for (size_t q = lo; q <= hi; q++)
-                if (gap[q] < gap[deep]) deep = q;
-            double depth = -gap[deep];
-            if (deep > 0 && deep + 1 < n && gap[deep - 1] != HUGE_VAL && gap[deep + 1] != HUGE_VAL) {
-                /* parabola through the three samples: the overlap then varies smoothly with the pose
-                 * instead of kinking whenever the deepest sample changes (which would cripple the
-                 * integrator's step size) */
-                double c2 = gap[deep + 1] - 2 * gap[deep] + gap[deep - 1], c1 = gap[deep + 1] - gap[deep - 1];
-                if (c2 > 0) depth = -(gap[deep] - c1 * c1 / (8 * c2));
-            }
-            double rim_l = lo == i ? 0.0 : gap[lo], rim_r = hi == j - 1 ? 0.0 : gap[hi];
-            double prom = fmin(rim_l, rim_r) - gap[deep];
-            double w = deep == run_deep || !(prom_mm > 0) ? 1.0 : fmin(1.0, prom / prom_mm);
-            if (w > 0 && depth > 0) {
-                /* Kik-Piotrowski centre of the virtual penetration eps*depth within the basin */
-                double cut = -(1.0 - eps) * depth, sw = 0, ss = 0;
-                size_t q0 = hi + 1, q1 = lo;
-                for (size_t q = lo; q <= hi; q++)
-                    if (gap[q] < cut) {
-                        sw += cut - gap[q], ss += (cut - gap[q]) * s_w[q];
-                        if (q0 > hi) q0 = q;
-                        q1 = q;
-                    }
-                double sref = sw > 0 ? ss / sw : s_w[deep];
-                /* lateral half-width of the virtual-penetration zone (ends interpolated to the cut) */
-                double half_w = 0;
-                if (q0 <= q1) {
-                    double sl = s_w[q0], sr = s_w[q1];
-                    if (q0 > lo && gap[q0 - 1] != gap[q0])
-                        sl -= (s_w[q0] - s_w[q0 - 1]) * (cut - gap[q0]) / (gap[q0 - 1] - gap[q0]);
-                    if (q1 < hi && gap[q1 + 1] != gap[q1])
-                        sr += (s_w[q1 + 1] - s_w[q1]) * (cut - gap[q1]) / (gap[q1 + 1] - gap[q1]);
-                    half_w = 0.5 * (sr - sl);
-                }
-                dyn_gap_zone *z = &zones[(*n_zones)++];
-                dyn_wheelset_pose p = {y, z_axle, roll, 0.0};
-                ws_frame fm;
-                make_frame(&p, &fm);
-                rail_map m = make_rail_map(g, side);
-                m.dz += rail_dz; /* the rail moved down by rail_dz */
-                fill_point(g, &fm, &m, side, sref, &z->geo);
-                z->overlap_mm = depth;
-                z->geo.gap_mm = -depth;
-                z->weight = w;
-                /* lateral relative curvature from the zone itself: a parabola g = B y^2 - delta gives
-                 * the virtual zone half-width sqrt(eps delta / B), so B = eps delta / w^2 reproduces B
-                 * for a Hertzian zone and bounds the patch width of a nearly conformal one, where the
-                 * profile curvatures nearly cancel */
-                double dn = depth * cos(z->geo.contact_angle_rad);
-                if (half_w > 3 * DYN_GAP_FIELD_MIN_HALF_W && eps > 0) {
-                    double B_zone = eps * dn / (half_w * half_w);
-                    if (B_zone > z->geo.B) z->geo.B = B_zone;
-                }
-            }
+            if (hi >= j || nb == MAXB - 1) hi = j - 1;
+            blo[nb] = lo, bhi[nb] = hi, nb++;
             if (hi >= j - 1) break;
             lo = hi;
+        }
+        /* Separation of neighbouring basins: beta = prominence of the saddle between them (the
+         * shallower basin's depth above it) / prom_mm, clamped to [0, 1]. The run's zones are the
+         * expected zones of a random choice, saddle by saddle, between "split here" (probability
+         * beta) and "one zone across" (1 - beta): segment [a..b] of consecutive basins is a zone of
+         * weight (beta left of a) x (beta right of b) x product of (1 - beta) inside, with the depth
+         * and the Kik-Piotrowski centre of the whole segment. A prominent saddle (beta 1) gives the
+         * basins as separate zones of full weight, a vanishing one (beta 0) one zone across; every
+         * weight is continuous in the pose, and symmetric in the two basins, so neither a split nor
+         * two basins swapping as the deepest makes the load jump. (Rules that gave the deepest basin
+         * of a run full weight switched at such a swap; on nearly conformal treads two basins 9 mm
+         * apart swap constantly, CVODE chattered and, at high flange friction, a trailing wheelset's
+         * load ran away: coach, R = 400 m, mu 0.475/0.56, 2.8 MN.) */
+        double beta[MAXB];
+        for (int kb = 0; kb + 1 < nb; kb++) {
+            double d_left = 0, d_right = 0;
+            for (size_t q = blo[kb]; q <= bhi[kb]; q++) d_left = fmax(d_left, -gap[q]);
+            for (size_t q = blo[kb + 1]; q <= bhi[kb + 1]; q++) d_right = fmax(d_right, -gap[q]);
+            double s_prom = fmin(d_left, d_right) + gap[bhi[kb]];
+            beta[kb] = prom_mm > 0 ? fmin(1.0, fmax(0.0, s_prom / prom_mm)) : 1.0;
+        }
+        for (int first = 0; first < nb; first++) {
+            double w_left = first == 0 ? 1.0 : beta[first - 1];
+            for (int last = first; last < nb && w_left > 0 && *n_zones < max_zones; last++) {
+                double w = w_left * (last == nb - 1 ? 1.0 : beta[last]);
+                if (w > 1e-9) emit_zone(&zc, blo[first], bhi[last], w, zones, n_zones);
+                if (last + 1 < nb) w_left *= 1.0 - beta[last];
+            }
         }
         i = j;
     }

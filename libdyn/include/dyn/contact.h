@@ -107,14 +107,20 @@ int dyn_contact_level(const dyn_contact_geom *g, double y_mm, double yaw_rad, do
  * sample of each side, tabulated over the lateral shift y (rows every dy_mm). The dynamics evaluates a
  * pose (y, z_axle, roll, rail vertical shift) from it by interpolating two rows and adding the rigid
  * vertical terms: gap(S) = g0(y - r0 roll, S) - (z_axle + r0) - u(S) roll + rail_dz, u the signed
- * lateral arm of the sample. Every basin of the gap below zero (a region between two local maxima) is
- * one contact zone: its penetration is the basin's deepest overlap and its reference point the
- * Kik-Piotrowski centre (eps as in dyn_contact_material); a basin whose prominence above its
- * neighbour is small enters with a weight prominence / prominence_mm (< 1), so that loads change
- * continuously when two zones merge or split. The geometry of the reference point (contact angle,
- * radius, curvatures) comes from the exact profile geometry at the pose; the lateral relative
- * curvature B is raised to eps*delta/w^2 (w the virtual zone's half-width) where the profiles are
- * nearly conformal, which bounds the Hertz patch width by the zone's. The field keeps a pointer to
+ * lateral arm of the sample. The gap below zero forms runs of overlap, each split at its interior
+ * local maxima into basins. Neighbouring basins are separate zones (each of full weight) when the
+ * saddle between them is prominent, one zone across when it is not: with beta = the saddle's
+ * prominence (the shallower basin's depth above it) / prominence_mm, clamped to [0, 1], the zones of
+ * a run are all segments of consecutive basins, segment [a..b] weighted (beta left of a) x (beta
+ * right of b) x product of (1 - beta) inside. Every weight is continuous in the pose and symmetric in
+ * the basins, so loads change continuously when zones merge, split or swap as the deepest. A zone's
+ * penetration is its deepest overlap, its reference point the Kik-Piotrowski centre (eps as in
+ * dyn_contact_material) of the samples under the cut -(1 - eps) depth. The geometry of the reference
+ * point (contact angle, radius, curvatures) comes from the exact profile geometry at the pose, except
+ * the lateral relative curvature: once the zone's half-width w is resolved by the wheel sampling, B =
+ * eps*delta/w^2, the curvature of the parabola with that zone (equal to the point's for a Hertzian
+ * zone; on nearly conformal profiles it follows the gap's real shape instead of the point curvature,
+ * which jumps where the profiles' arcs meet). The field keeps a pointer to
  * g: g must outlive it. */
 typedef struct dyn_gap_field dyn_gap_field;
 

@@ -1,0 +1,149 @@
+/* Gap field zones (dyn/contact.h) against analytic geometry:
+ *  1. a convex wheel circle (R 60 mm) pressed 0.05 mm into a rail crown (R 300 mm): one zone of full
+ *     weight, overlap = the imposed approach, lateral relative curvature B = (1/60 + 1/300) / 2 (the
+ *     Hertz value for two circles), B taken from the zone's width;
+ *  2. a 1:20 cone with a 3 mm, 0.004 mm ripple on the same crown: several basins whose depths swap as
+ *     the wheelset shifts. The Hertz load of the zones must be a continuous function of the shift (as
+ *     the elastic contact it models): the largest change between shifts 0.1 um apart must be about a
+ *     tenth of the largest between shifts 1 um apart, which no jump satisfies. */
+#include "dyn/contact.h"
+#include "dyn/error.h"
+#include "dyn/hertz.h"
+#include "testing.h"
+
+#include <stdlib.h>
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+static dyn_profile *make(dyn_profile_kind kind, double (*f)(double), double y0, double y1, double step)
+{
+    size_t n = (size_t)((y1 - y0) / step) + 1;
+    double *y = malloc(n * sizeof *y), *z = malloc(n * sizeof *z);
+    for (size_t i = 0; i < n; i++) y[i] = y0 + (double)i * step, z[i] = f(y[i]);
+    dyn_profile *p = NULL;
+    int rc = dyn_profile_create(&p, kind, y, z, n, "analytic");
+    if (rc) fprintf(stderr, "%s\n", dyn_error_message());
+    free(y), free(z);
+    return p;
+}
+
+static const double RAIL_R = 300.0, WHEEL_R = 60.0, WHEEL_SC = -10.0, LAMBDA = 1.0 / 20.0;
+static const double RIPPLE_MM = 0.004, RIPPLE_L_MM = 3.0;
+static const double KP_EPS = 0.55, PROMINENCE_MM = 0.02;
+static double crown(double y) { return RAIL_R - sqrt(RAIL_R * RAIL_R - y * y); }
+static double wheel_circle(double S) { return -WHEEL_R + sqrt(WHEEL_R * WHEEL_R - (S - WHEEL_SC) * (S - WHEEL_SC)); }
+static double rippled_cone(double S) { return -LAMBDA * S + RIPPLE_MM * cos(2 * M_PI * S / RIPPLE_L_MM); }
+
+/* geometry with the given wheel on both sides, rails 750 mm either side of the centre */
+static dyn_contact_geom *geom(double (*wheel)(double), dyn_profile **w, dyn_profile **r)
+{
+    *w = make(DYN_PROFILE_WHEEL, wheel, -50, 30, 0.05);
+    *r = make(DYN_PROFILE_RAIL, crown, -35, 35, 0.05);
+    if (!*w || !*r) return NULL;
+    dyn_track_geom tg = DYN_TRACK_GEOM_INIT;
+    tg.rail_offset_mm[0] = tg.rail_offset_mm[1] = 750.0;
+    dyn_contact_geom *g = NULL;
+    CHECK_OK(dyn_contact_geom_create(&g, *w, *w, *r, *r, &tg));
+    return g;
+}
+
+/* axle height at which the right wheel just touches at lateral shift y */
+static double touching_height(const dyn_contact_geom *g, double y)
+{
+    dyn_wheelset_pose pose = {y, -460.0, 0.0, 0.0};
+    double gap = NAN;
+    CHECK_OK(dyn_contact_min_gap(g, &pose, 1, &gap));
+    return pose.z_axle_mm + gap;
+}
+
+/* sum over the zones of weight x Hertz force of the zone's normal approach */
+static double zone_load(const dyn_gap_zone *z, int n)
+{
+    double sum = 0;
+    for (int k = 0; k < n; k++) {
+        double N = 0;
+        CHECK_OK(dyn_hertz_force_from_approach(z[k].geo.A, z[k].geo.B, z[k].overlap_mm * cos(z[k].geo.contact_angle_rad),
+                                               dyn_hertz_estar(210000.0, 0.3, 210000.0, 0.3), &N, NULL));
+        sum += z[k].weight * N;
+    }
+    return sum;
+}
+
+static void test_circle_zone(void)
+{
+    dyn_profile *w = NULL, *r = NULL;
+    dyn_contact_geom *g = geom(wheel_circle, &w, &r);
+    dyn_gap_field *f = NULL;
+    if (g) CHECK_OK(dyn_gap_field_create(&f, g, 10.0, 0.02));
+    if (!f) goto done;
+    const double approach = 0.05;
+    for (double y = -3; y <= 3.01; y += 1.5) {
+        double z = touching_height(g, y) + approach;
+        dyn_gap_zone zones[8];
+        int n = 0;
+        CHECK_OK(dyn_gap_field_zones(f, 1, y, z, 0.0, 0.0, KP_EPS, PROMINENCE_MM, zones, 8, &n));
+        CHECK_MSG(n == 1, "y %.1f: %d zones, want one", y, n);
+        if (n < 1) continue;
+        CHECK_NEAR(zones[0].weight, 1.0, 1e-12);
+        CHECK_NEAR(zones[0].overlap_mm, approach, 1e-3);
+        /* Hertz lateral relative curvature of two circles: (1/R_wheel + 1/R_rail) / 2 */
+        double B = 0.5 * (1.0 / WHEEL_R + 1.0 / RAIL_R);
+        CHECK_MSG(fabs(zones[0].geo.B / B - 1) < 0.03, "y %.1f: zone B %.5f /mm, circles %.5f /mm", y, zones[0].geo.B, B);
+    }
+done:
+    dyn_gap_field_free(f);
+    dyn_contact_geom_free(g);
+    dyn_profile_free(w), dyn_profile_free(r);
+}
+
+/* largest relative change of the zones' load between shifts h apart, y in [-0.6, 0.6] mm */
+static double worst_change(const dyn_gap_field *f, double z, double h, double *at, int *most_zones, int *split)
+{
+    double prev = NAN, worst = 0;
+    for (double y = -0.6; y <= 0.6; y += h) {
+        dyn_gap_zone zones[8];
+        int n = 0;
+        CHECK_OK(dyn_gap_field_zones(f, 1, y, z, 0.0, 0.0, KP_EPS, PROMINENCE_MM, zones, 8, &n));
+        if (n > *most_zones) *most_zones = n;
+        for (int k = 0; k < n; k++) *split |= zones[k].weight < 1;
+        double L = zone_load(zones, n);
+        if (!isnan(prev) && prev > 0 && fabs(L - prev) / prev > worst) worst = fabs(L - prev) / prev, *at = y;
+        prev = L;
+    }
+    return worst;
+}
+
+static void test_continuous_load(void)
+{
+    dyn_profile *w = NULL, *r = NULL;
+    dyn_contact_geom *g = geom(rippled_cone, &w, &r);
+    dyn_gap_field *f = NULL;
+    if (g) CHECK_OK(dyn_gap_field_create(&f, g, 10.0, 0.02));
+    if (!f) goto done;
+    /* fixed axle height: 0.05 mm overlap at y = 0 (the cone's gap changes by lambda * dy with y) */
+    double z = touching_height(g, 0.0) + 0.05;
+    double at1 = NAN, at2 = NAN;
+    int most_zones = 0, split = 0;
+    double w1 = worst_change(f, z, 1e-3, &at1, &most_zones, &split);
+    double w2 = worst_change(f, z, 1e-4, &at2, &most_zones, &split);
+    printf("rippled cone: up to %d zones, partly weighted zones %s; largest load change over 1 um %.3f %% (y %.4f "
+           "mm), over 0.1 um %.4f %% (y %.4f mm)\n",
+           most_zones, split ? "present" : "absent", 100 * w1, at1, 100 * w2, at2);
+    CHECK_MSG(split && most_zones >= 2, "the ripple does not split the overlap into basins");
+    /* continuous (Lipschitz) load: ten times smaller steps, about ten times smaller largest change;
+     * a jump between zone weights (what this guards against) stays the same size */
+    CHECK_MSG(w2 < 0.2 * w1, "load jumps: %.3f %% over 1 um, %.3f %% over 0.1 um", 100 * w1, 100 * w2);
+done:
+    dyn_gap_field_free(f);
+    dyn_contact_geom_free(g);
+    dyn_profile_free(w), dyn_profile_free(r);
+}
+
+int main(void)
+{
+    test_circle_zone();
+    test_continuous_load();
+    TEST_MAIN_END();
+}
