@@ -32,8 +32,8 @@ static int run(const char *label, const dyn_vehicle *v, const dyn_track *t, cons
 int main(int argc, char **argv)
 {
     gsl_set_error_handler_off();
-    double rtol = argc > 1 ? atof(argv[1]) : 1e-6; /* the library default */
-    int order = argc > 2 ? atoi(argv[2]) : 5;
+    double rtol = argc > 1 ? atof(argv[1]) : 1e-4; /* the library defaults */
+    int order = argc > 2 ? atoi(argv[2]) : 2;
     int creep = argc > 3 ? atoi(argv[3]) : 0;
     dyn_profile *w = NULL, *r = NULL;
     if (dyn_profile_builtin(&w, "s1002", 0.5, 0) || dyn_profile_builtin(&r, "60e1", 0.5, 0)) {

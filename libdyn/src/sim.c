@@ -11,7 +11,9 @@
  * bogies and wheelsets come out of the geometry (the carbody settles inward of the track centre line).
  * Inertial terms per body: m (g sin(c) - V^2 k cos(c)) laterally and m (g cos(c) + V^2 k sin(c))
  * vertically (k curvature, c cant angle: the cant deficiency drives the lateral load), and the yaw
- * acceleration -Iz (V^2 dk/ds + dV/dt k) of the frame. Spring vertical preloads carry the weights.
+ * acceleration -Iz (V^2 dk/ds + dV/dt k) of the frame; on wheelsets the gyroscopic moments of the spin
+ * W (angular momentum -Is W about the axle): roll -Is W (V k + yaw'), yaw +Is W roll'. Spring vertical
+ * preloads carry the weights.
  *
  * Contact (per wheel): the side's rail lateral offset (gauge, alignment and gauge irregularity,
  * flexible rail head shift) gives the lateral shift at which that side is looked up in the contact
@@ -471,6 +473,12 @@ static int eval(dyn_sim *S, double t, const double *y, double *yd, sim_rec *R)
         double ywd = qd[b][1], zwd = qd[b][2], rld = qd[b][3], yawd = qd[b][5];
         /* gear weight at its lateral offset */
         F[b][3] += veh->gear_mass_kg / 1000.0 * g * veh->gear_offset_y_mm;
+        /* gyroscopic moments of the spin: angular momentum -Is W about the axle (forward rolling is
+         * omega_y = -W, z down) carried round by the yaw rate V k + yaw' and the roll rate; in a curve
+         * this loads the outer wheel (Is W V k / b0 more on the outer side) */
+        double Lspin = 0.5 * W->Ispin * (spin[0] + spin[1]);
+        F[b][3] -= Lspin * (V * k + yawd);
+        F[b][5] += Lspin * rld;
         dyn_wheelset_sample *ws_s = R ? &R->smp->ws[i] : NULL;
         if (ws_s) {
             memset(ws_s, 0, sizeof *ws_s);
@@ -668,6 +676,7 @@ static int eval(dyn_sim *S, double t, const double *y, double *yd, sim_rec *R)
         s->v_mps = V / 1000.0;
         s->carbody_y_mm = q[B_CAR][1];
         s->carbody_roll_rad = q[B_CAR][3];
+        for (int k = 0; k < DYN_VEH_NBOGIE; k++) s->bogie_y_mm[k] = q[B_BOG(k)][1];
     }
     return 0;
 }
@@ -1330,6 +1339,11 @@ int dyn_sim_run(dyn_sim *S, dyn_sim_callback cb, void *user)
     N_VDestroy(av);
     CVodeSetUserData(S->cv, S);
     CVodeSetMaxOrd(S->cv, S->opt.max_order);
+    /* BDF orders 3-5 are not A-stable: a lightly damped oscillatory mode (the leading wheelset of the
+     * metro in flange contact, R = 100 m) then grows numerically at large steps (order 4-5: Q jumps
+     * of 3 kN from sample to sample, 8x the steps). CVODE's stability limit detection lowers the order
+     * when it sees that happen. */
+    CVodeSetStabLimDet(S->cv, SUNTRUE);
     if (S->opt.h_max_s > 0) CVodeSetMaxStep(S->cv, S->opt.h_max_s);
     CVodeSetMaxNumSteps(S->cv, S->opt.max_steps > 0 ? S->opt.max_steps : 20000);
     if (S->opt.max_nonlin_iters > 0) CVodeSetMaxNonlinIters(S->cv, S->opt.max_nonlin_iters);

@@ -13,7 +13,7 @@
 #                    fully on the track, 1 m from each end); or distance_m instead of end_m
 #   duration_s       stop after this simulated time as well (optional)
 #   output           interval_s or interval_m (default 0.1 m), samples / patches (true/false)
-#   solver           rtol (1e-6), atol_mm (1e-3), h_max_s, max_order (1..5), jacobian (band | dense | sparse),
+#   solver           rtol (1e-4), atol_mm (1e-3), h_max_s, max_order (1..5, default 2), jacobian (band | dense | sparse),
 #                    max_steps (per output interval)
 #   contact          creep_model (polach | fastsim | linear), fastsim_grid [nx, ny], E_MPa, nu, G_MPa,
 #                    flange_angle_deg (contact angle above which a patch counts as flange contact),
@@ -36,6 +36,6 @@ output:
 contact:
   creep_model: polach
 solver:
-  rtol: 1.0e-6
+  rtol: 1.0e-4
   atol_mm: 1.0e-3
 seed: 1

@@ -66,12 +66,12 @@ typedef struct {
     double dt_out_s;         /* output interval [s] (> 0); NaN: ds_out_m / v */
     double ds_out_m;         /* output interval along the track [m] if dt_out_s is NaN (default 0.1 m) */
     /* Integration (CVODE BDF + Newton) */
-    double rtol;             /* relative tolerance (1e-6; see docs/performance.md for why not looser) */
+    double rtol;             /* relative tolerance (1e-4) */
     double atol_mm;          /* absolute tolerance on displacements [mm] (1e-3); angles use atol_mm/1000
                                 rad; velocities 1000x the value per second for the wheelset vertical/roll
                                 and the flexible rails (modes of 150 Hz..1 kHz), 10x for the others */
     double h_max_s;          /* maximum step [s] (0: none) */
-    int max_order;           /* BDF order limit 1..5 (default 5) */
+    int max_order;           /* BDF order limit 1..5 (default 2: orders 3-5 are not A-stable, see docs/performance.md) */
     dyn_jacobian_mode jacobian;
     long max_steps;          /* per output interval (default 20000) */
     /* Contact */
@@ -107,7 +107,7 @@ typedef struct {
 
 #define DYN_SIM_OPTIONS_INIT                                                                         \
     {20.0, DYN_SPEED_CONSTANT, __builtin_nan(""), __builtin_nan(""), 0.0, __builtin_nan(""), 0.1,   \
-     1e-6, 1e-3, 0.0, 5, DYN_JAC_BAND_DQ, 20000, DYN_CONTACT_MATERIAL_INIT, DYN_CREEP_IN_LOOP_POLACH, \
+     1e-4, 1e-3, 0.0, 2, DYN_JAC_BAND_DQ, 20000, DYN_CONTACT_MATERIAL_INIT, DYN_CREEP_IN_LOOP_POLACH, \
      6, 6, 14.0, 0.1, 3.0, 4e-4, {0, 0, 0, 0}, {0, 0, 0, 0}, 0.0, 1, 1, 9.81, __builtin_nan(""), 0, NULL, 1.0, 1.0, 1.0, 0.0}
 
 /* One wheel at one output time. Forces on the RAIL, N: Y lateral positive toward the field side of that
@@ -143,6 +143,7 @@ typedef struct {
     double v_mps;            /* vehicle speed */
     double ws_s_m[DYN_VEH_NWS]; /* wheelset positions along the track */
     double carbody_y_mm, carbody_roll_rad;
+    double bogie_y_mm[DYN_VEH_NBOGIE]; /* bogie frames' lateral CoG displacement in their own frames */
     dyn_wheelset_sample ws[DYN_VEH_NWS];
 } dyn_sim_sample;
 
