@@ -245,6 +245,9 @@ int rw_mission_load(rw_mission **out, const char *path)
     if (!m) return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
     dyn_sim_options so = DYN_SIM_OPTIONS_INIT;
     m->sim = so;
+    /* wear comes from creepages (small differences of velocities): at the dynamics' rtol 1e-4 the
+     * wear of halved wear steps agreed only to 21 %, at 1e-6 to 13 % (tests/cli/campaign_convergence) */
+    m->sim.rtol = 1e-6;
     m->path = path;
     m->incline_rad = atan(1.0 / 40.0), m->gauge_mm = 1435.0, m->mu = 0.36, m->mu_flange = 0.36;
     m->distance_km = 5000.0, m->stop_at_limit = 0, m->max_steps = 10000;

@@ -1166,6 +1166,9 @@ static void initial_state(dyn_sim *S, double *y)
         dyn_track_model_at(S->track, (S->s0_mm + S->body[b].xoff) / 1000.0, &P);
         y[S->body[b].iq + S->body[b].map[1]] += P.irr[DYN_IRR_LATERAL];
         y[S->body[b].iq + S->body[b].map[2]] += P.irr[DYN_IRR_VERTICAL];
+        /* cross-level: the rails sit -+cl/2 apart vertically, the wheelset rolls with them (arm b0 =
+         * 750 mm); unrolled, one wheel would start 1 mm deep in its rail (1.6 MN) and the other lift */
+        if (S->body[b].is_ws) y[S->body[b].iq + S->body[b].map[3]] += P.irr[DYN_IRR_CROSSLEVEL] / (2 * 750.0);
         if (!S->body[b].is_ws) y[S->body[b].iq + S->body[b].map[1]] += S->opt.init_body_y_mm;
     }
     if (S->iS >= 0) {
