@@ -4,21 +4,10 @@
 #include "dyn/contact_table.h"
 #include "dyn/error.h"
 #include "dyn/profile_builtin.h"
+#include "test_profile_util.h"
 #include "testing.h"
 
 #include <stdlib.h>
-
-static dyn_profile *make(dyn_profile_kind kind, double (*f)(double), double y0, double y1, double step)
-{
-    size_t n = (size_t)((y1 - y0) / step) + 1;
-    double *y = malloc(n * sizeof *y), *z = malloc(n * sizeof *z);
-    for (size_t i = 0; i < n; i++) y[i] = y0 + (double)i * step, z[i] = f(y[i]);
-    dyn_profile *p = NULL;
-    int rc = dyn_profile_create(&p, kind, y, z, n, "analytic");
-    if (rc) fprintf(stderr, "%s\n", dyn_error_message());
-    free(y), free(z);
-    return p;
-}
 
 static const double RAIL_R = 300.0, LAMBDA = 1.0 / 20.0, WHEEL_R = 60.0, WHEEL_SC = -10.0;
 static double cone(double S) { return -LAMBDA * S; }
@@ -80,8 +69,8 @@ static double cone_dr_geometry(double y, double r0, double *phi_out)
 
 static void test_cone_on_arc(void)
 {
-    dyn_profile *w = make(DYN_PROFILE_WHEEL, cone, -60, 60, 0.25);
-    dyn_profile *r = make(DYN_PROFILE_RAIL, crown, -35, 35, 0.1);
+    dyn_profile *w = make_analytic_profile(DYN_PROFILE_WHEEL, cone, -60, 60, 0.25);
+    dyn_profile *r = make_analytic_profile(DYN_PROFILE_RAIL, crown, -35, 35, 0.1);
     CHECK(w && r);
     if (!w || !r) return;
     dyn_track_geom tg = DYN_TRACK_GEOM_INIT;
@@ -121,8 +110,8 @@ static void test_cone_on_arc(void)
 
 static void test_circle_on_circle(void)
 {
-    dyn_profile *w = make(DYN_PROFILE_WHEEL, wheel_circle, -50, 30, 0.1);
-    dyn_profile *r = make(DYN_PROFILE_RAIL, crown, -35, 35, 0.1);
+    dyn_profile *w = make_analytic_profile(DYN_PROFILE_WHEEL, wheel_circle, -50, 30, 0.1);
+    dyn_profile *r = make_analytic_profile(DYN_PROFILE_RAIL, crown, -35, 35, 0.1);
     CHECK(w && r);
     if (!w || !r) return;
     dyn_track_geom tg = DYN_TRACK_GEOM_INIT;

@@ -9,6 +9,7 @@
 #include "dyn/contact.h"
 #include "dyn/error.h"
 #include "dyn/hertz.h"
+#include "test_profile_util.h"
 #include "testing.h"
 
 #include <stdlib.h>
@@ -16,18 +17,6 @@
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
 #endif
-
-static dyn_profile *make(dyn_profile_kind kind, double (*f)(double), double y0, double y1, double step)
-{
-    size_t n = (size_t)((y1 - y0) / step) + 1;
-    double *y = malloc(n * sizeof *y), *z = malloc(n * sizeof *z);
-    for (size_t i = 0; i < n; i++) y[i] = y0 + (double)i * step, z[i] = f(y[i]);
-    dyn_profile *p = NULL;
-    int rc = dyn_profile_create(&p, kind, y, z, n, "analytic");
-    if (rc) fprintf(stderr, "%s\n", dyn_error_message());
-    free(y), free(z);
-    return p;
-}
 
 static const double RAIL_R = 300.0, WHEEL_R = 60.0, WHEEL_SC = -10.0, LAMBDA = 1.0 / 20.0;
 static const double RIPPLE_MM = 0.004, RIPPLE_L_MM = 3.0;
@@ -39,8 +28,8 @@ static double rippled_cone(double S) { return -LAMBDA * S + RIPPLE_MM * cos(2 * 
 /* geometry with the given wheel on both sides, rails 750 mm either side of the centre */
 static dyn_contact_geom *geom(double (*wheel)(double), dyn_profile **w, dyn_profile **r)
 {
-    *w = make(DYN_PROFILE_WHEEL, wheel, -50, 30, 0.05);
-    *r = make(DYN_PROFILE_RAIL, crown, -35, 35, 0.05);
+    *w = make_analytic_profile(DYN_PROFILE_WHEEL, wheel, -50, 30, 0.05);
+    *r = make_analytic_profile(DYN_PROFILE_RAIL, crown, -35, 35, 0.05);
     if (!*w || !*r) return NULL;
     dyn_track_geom tg = DYN_TRACK_GEOM_INIT;
     tg.rail_offset_mm[0] = tg.rail_offset_mm[1] = 750.0;

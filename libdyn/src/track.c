@@ -300,26 +300,18 @@ double dyn_track_model_s_end(const dyn_track_model *m) { return m->d.s_start_m +
 const dyn_track *dyn_track_model_desc(const dyn_track_model *m) { return &m->d; }
 uint64_t dyn_track_model_irregularity_seed(const dyn_track_model *m) { return m->d.irregularity.seed; }
 
-static double grid_interp(const double *v, size_t n, double s0, double ds, double s)
+/* Value of the samples v[0..n) (spacing ds from s0) at s, 0 outside: linear, or with smooth set
+ * Catmull-Rom (cubic Hermite, slopes from the neighbours) for a continuous slope. Irregularities
+ * sampled every 0.25 m and interpolated linearly have a slope kink at every sample, which at
+ * 120 km/h hits the wheelsets at 133 Hz, near their vertical contact resonance. */
+static double grid_interp(const double *v, size_t n, double s0, double ds, double s, int smooth)
 {
     double u = (s - s0) / ds;
     if (!(u >= 0) || u > (double)(n - 1)) return 0.0;
     size_t i = (size_t)u;
     if (i >= n - 1) return v[n - 1];
     double f = u - (double)i;
-    return v[i] + f * (v[i + 1] - v[i]);
-}
-
-/* Catmull-Rom (cubic Hermite, slopes from the neighbours): continuous slope. Irregularities sampled
- * every 0.25 m and interpolated linearly have a slope kink at every sample, which at 120 km/h hits
- * the wheelsets at 133 Hz, near their vertical contact resonance. */
-static double grid_interp_c1(const double *v, size_t n, double s0, double ds, double s)
-{
-    double u = (s - s0) / ds;
-    if (!(u >= 0) || u > (double)(n - 1)) return 0.0;
-    size_t i = (size_t)u;
-    if (i >= n - 1) return v[n - 1];
-    double f = u - (double)i;
+    if (!smooth) return v[i] + f * (v[i + 1] - v[i]);
     double p0 = i > 0 ? v[i - 1] : 2 * v[i] - v[i + 1], p1 = v[i], p2 = v[i + 1], p3 = i + 2 < n ? v[i + 2] : 2 * v[i + 1] - v[i];
     double m1 = 0.5 * (p2 - p0), m2 = 0.5 * (p3 - p1), f2 = f * f, f3 = f2 * f;
     return (2 * f3 - 3 * f2 + 1) * p1 + (f3 - 2 * f2 + f) * m1 + (-2 * f3 + 3 * f2) * p2 + (f3 - f2) * m2;
@@ -358,13 +350,13 @@ int dyn_track_model_at(const dyn_track_model *m, double s_abs, dyn_track_point *
     if (q->type != DYN_SECTION_TRANSITION) o->dcurvature_ds = 0, o->dcant_angle_ds = 0;
     double inc = isnan(q->inclination_rad) ? m->d.inclination_rad : q->inclination_rad;
     for (int r = 0; r < 2; r++) {
-        o->inclination_rad[r] = m->inc[r] ? grid_interp(m->inc[r], m->n_inc, m->d.s_start_m, m->inc_ds, s_abs) : inc;
+        o->inclination_rad[r] = m->inc[r] ? grid_interp(m->inc[r], m->n_inc, m->d.s_start_m, m->inc_ds, s_abs, 0) : inc;
         o->rail_profile[r] = q->rail_profile[r] >= 0 ? q->rail_profile[r] : m->d.default_rail[r];
     }
     o->mu = isnan(q->mu) ? m->d.mu : q->mu;
     o->mu_flange = isnan(q->mu_flange) ? m->d.mu_flange : q->mu_flange;
     if (m->n_irr)
-        for (int c = 0; c < DYN_IRR_NCHAN; c++) o->irr[c] = grid_interp_c1(m->irr[c], m->n_irr, m->irr_s0, m->irr_ds, s_abs);
+        for (int c = 0; c < DYN_IRR_NCHAN; c++) o->irr[c] = grid_interp(m->irr[c], m->n_irr, m->irr_s0, m->irr_ds, s_abs, 1);
     return 0;
 }
 
