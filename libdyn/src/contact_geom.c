@@ -638,13 +638,16 @@ void dyn_gap_field_free(dyn_gap_field *f)
     free(f);
 }
 
-/* What dyn_gap_field_zones needs to turn samples [lo, hi] of its gap window into one zone. */
+/* What dyn_gap_field_zones needs to turn samples [lo, hi] of its gap window into one zone (the
+ * wheelset frame and rail map of the pose are built once per call). */
 typedef struct {
     const dyn_contact_geom *g;
     int side;
-    double y, z_axle, roll, rail_dz, eps;
+    double eps;
     const double *gap, *s_w;
     size_t n;
+    ws_frame fm;
+    rail_map m;
 } zone_ctx;
 
 static void emit_zone(const zone_ctx *c, size_t lo, size_t hi, double w, dyn_gap_zone *zones, int *n_zones)
@@ -682,12 +685,7 @@ static void emit_zone(const zone_ctx *c, size_t lo, size_t hi, double w, dyn_gap
         half_w = 0.5 * (sr - sl);
     }
     dyn_gap_zone *z = &zones[(*n_zones)++];
-    dyn_wheelset_pose p = {c->y, c->z_axle, c->roll, 0.0};
-    ws_frame fm;
-    make_frame(&p, &fm);
-    rail_map m = make_rail_map(c->g, c->side);
-    m.dz += c->rail_dz; /* the rail moved down by rail_dz */
-    fill_point(c->g, &fm, &m, c->side, sref, &z->geo);
+    fill_point(c->g, &c->fm, &c->m, c->side, sref, &z->geo);
     z->overlap_mm = depth;
     z->geo.gap_mm = -depth;
     z->weight = w;
@@ -732,7 +730,10 @@ int dyn_gap_field_zones(const dyn_gap_field *f, int side, double y, double z_axl
         gap[i] = (ga == HUGE_VAL || gb == HUGE_VAL) ? HUGE_VAL : ga + fr * (gb - ga) - dz - u[i] * roll + rail_dz;
     }
     /* runs of overlap, each split at its interior local maxima into basins */
-    zone_ctx zc = {g, side, y, z_axle, roll, rail_dz, eps, gap, s_w, n};
+    zone_ctx zc = {.g = g, .side = side, .eps = eps, .gap = gap, .s_w = s_w, .n = n, .m = make_rail_map(g, side)};
+    dyn_wheelset_pose pose = {y, z_axle, roll, 0.0};
+    make_frame(&pose, &zc.fm);
+    zc.m.dz += rail_dz; /* the rail moved down by rail_dz */
     size_t i = 0;
     while (i < n && *n_zones < max_zones) {
         if (!(gap[i] < 0)) {
@@ -743,12 +744,15 @@ int dyn_gap_field_zones(const dyn_gap_field *f, int side, double y, double z_axl
         while (j < n && gap[j] < 0) j++;
         enum { MAXB = 2 * DYN_CONTACT_MAX_POINTS };
         size_t blo[MAXB], bhi[MAXB];
+        double bdepth[MAXB]; /* each basin's deepest sample overlap */
         int nb = 0;
         for (size_t lo = i; lo < j && nb < MAXB;) {
             size_t hi = lo + 1; /* basin [lo, hi]: up to the next local maximum or the run's end */
             while (hi < j && !(gap[hi] > gap[hi - 1] && (hi + 1 >= j || gap[hi] >= gap[hi + 1]))) hi++;
             if (hi >= j || nb == MAXB - 1) hi = j - 1;
-            blo[nb] = lo, bhi[nb] = hi, nb++;
+            double d = 0;
+            for (size_t q = lo; q <= hi; q++) d = fmax(d, -gap[q]);
+            blo[nb] = lo, bhi[nb] = hi, bdepth[nb] = d, nb++;
             if (hi >= j - 1) break;
             lo = hi;
         }
@@ -766,10 +770,7 @@ int dyn_gap_field_zones(const dyn_gap_field *f, int side, double y, double z_axl
          * load ran away: coach, R = 400 m, mu 0.475/0.56, 2.8 MN.) */
         double beta[MAXB];
         for (int kb = 0; kb + 1 < nb; kb++) {
-            double d_left = 0, d_right = 0;
-            for (size_t q = blo[kb]; q <= bhi[kb]; q++) d_left = fmax(d_left, -gap[q]);
-            for (size_t q = blo[kb + 1]; q <= bhi[kb + 1]; q++) d_right = fmax(d_right, -gap[q]);
-            double s_prom = fmin(d_left, d_right) + gap[bhi[kb]];
+            double s_prom = fmin(bdepth[kb], bdepth[kb + 1]) + gap[bhi[kb]];
             beta[kb] = prom_mm > 0 ? fmin(1.0, fmax(0.0, s_prom / prom_mm)) : 1.0;
         }
         for (int first = 0; first < nb; first++) {

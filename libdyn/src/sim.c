@@ -49,6 +49,9 @@
 #include <string.h>
 #include <time.h>
 
+/* nominal lateral half-distance of the two wheels' contact points (standard gauge, S1002 datum) */
+#define CONTACT_HALF_DISTANCE_MM 750.0
+
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
 #endif
@@ -1015,7 +1018,7 @@ int dyn_sim_create(dyn_sim **out, const dyn_vehicle *veh, const dyn_track *track
         W->z_ref = sdat.z_axle;
         /* static wheel loads */
         double Qws = (veh->carbody.mass_kg / 4 + veh->bogie.mass_kg / 2 + veh->wheelset.mass_kg + veh->gear_mass_kg) * gN;
-        double b0 = 750.0, dq = veh->gear_mass_kg * gN * veh->gear_offset_y_mm / (2 * b0) +
+        double b0 = CONTACT_HALF_DISTANCE_MM, dq = veh->gear_mass_kg * gN * veh->gear_offset_y_mm / (2 * b0) +
                                 veh->carbody.mass_kg / DYN_VEH_NWS * gN * veh->carbody_cog_y_mm / (2 * b0);
         W->Qstat[0] = 0.5 * Qws - dq, W->Qstat[1] = 0.5 * Qws + dq;
     }
@@ -1168,7 +1171,7 @@ static void initial_state(dyn_sim *S, double *y)
         y[S->body[b].iq + S->body[b].map[2]] += P.irr[DYN_IRR_VERTICAL];
         /* cross-level: the rails sit -+cl/2 apart vertically, the wheelset rolls with them (arm b0 =
          * 750 mm); unrolled, one wheel would start 1 mm deep in its rail (1.6 MN) and the other lift */
-        if (S->body[b].is_ws) y[S->body[b].iq + S->body[b].map[3]] += P.irr[DYN_IRR_CROSSLEVEL] / (2 * 750.0);
+        if (S->body[b].is_ws) y[S->body[b].iq + S->body[b].map[3]] += P.irr[DYN_IRR_CROSSLEVEL] / (2 * CONTACT_HALF_DISTANCE_MM);
         if (!S->body[b].is_ws) y[S->body[b].iq + S->body[b].map[1]] += S->opt.init_body_y_mm;
     }
     if (S->iS >= 0) {
