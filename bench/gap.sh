@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
 # Gap-diagnosis benchmark (issue 9): for every candidate effect N pseudo-measured datasets with a
 # random magnitude (drawn by `gap synth` from the seed), random noise 1-5 % and seed, on the bench
-# cases in bench/gap/ (track cases not used while developing the method); N datasets with no effect
+# cases in bench/gap/ (track cases not used while developing the method; creep saturation on its
+# traction/braking cases, see effect_cases below); N datasets with no effect
 # and N with two effects. Each is diagnosed with the full library. Prints and writes
 # bench/gap/results.md (summary table) and bench/gap/results.csv (one line per dataset; a rerun
 # skips datasets already there, so an interrupted run continues). Asserts nothing.
 #
 #   bash bench/gap.sh [BUILD_DIR] [N] [THREADS]      (defaults: build, 5, 2)
 #
-# RW_BENCH_KINDS=one,none,two and RW_BENCH_EFFECTS=friction,traction restrict a run to some kinds of
+# RW_BENCH_KINDS=one,curving,none,two and RW_BENCH_EFFECTS=friction,traction restrict a run to some kinds of
 # datasets and to the single-effect datasets of some effects (default: all).
 #
 # Acceptance (docs/gap.md): true effect ranked first in >= 80 % of its datasets, median held-out
@@ -24,7 +25,13 @@ exec python3 - <<'PY'
 import csv, json, os, random, statistics, subprocess, sys, tempfile, time
 root, rw = os.environ['RW_BENCH_ROOT'], os.environ['RW_BENCH_BIN']
 n, threads = int(os.environ['RW_BENCH_N']), os.environ['RW_BENCH_THREADS']
-cases = [os.path.join(root, 'bench/gap', c) for c in ('metro-r150.yaml', 'coach-r400.yaml', 'loco-r300.yaml')]
+bench = lambda *names: [os.path.join(root, 'bench/gap', c) for c in names]
+cases = bench('metro-r150.yaml', 'coach-r400.yaml', 'loco-r300.yaml')
+# Creep saturation changes the forces only where the slip velocity is large: on the curving cases
+# (constant speed, 0-40 kN traction) even a noise-free fit would shrink the residual by only 5-32 %
+# at 3-5 % noise (docs/gap.md), so its judged datasets run on cases with traction or braking near
+# adhesion; its datasets on the curving cases are run too and reported ('curving' rows), not judged.
+effect_cases = {'creep_saturation': bench('loco-r300-haul.yaml', 'loco-r500-brake.yaml', 'loco-r800-haul.yaml')}
 effects = [e['name'] for e in json.loads(subprocess.check_output([rw, 'gap', '--list-effects', '--json']))['effects']]
 out_csv = os.path.join(root, 'bench/gap/results.csv')
 fields = ['id', 'kind', 'case', 'effects', 'drawn', 'noise', 'seed', 'ranked', 'significant', 'top_shrink',
@@ -37,12 +44,14 @@ if os.path.exists(out_csv):
 datasets = []
 for ei, e in enumerate(effects):
     for d in range(n):
-        datasets.append(('one', [e], 1000 * (ei + 1) + d))
+        datasets.append(('one', [e], 1000 * (ei + 1) + d, effect_cases.get(e, cases)))
+        if e in effect_cases:
+            datasets.append(('curving', [e], 1000 * (ei + 1) + d, cases))
 for d in range(n):
-    datasets.append(('none', [], 90000 + d))
+    datasets.append(('none', [], 90000 + d, cases))
 for d in range(n):
     rng = random.Random(95000 + d)
-    datasets.append(('two', rng.sample(effects, 2), 95000 + d))
+    datasets.append(('two', rng.sample(effects, 2), 95000 + d, cases))
 
 work = tempfile.mkdtemp(prefix='rw_bench_gap_')
 new = not os.path.exists(out_csv)
@@ -52,12 +61,12 @@ if new:
     w.writeheader()
 only_kinds = [k for k in os.environ.get('RW_BENCH_KINDS', '').split(',') if k]
 only_effects = [e for e in os.environ.get('RW_BENCH_EFFECTS', '').split(',') if e]
-for kind, effs, seed in datasets:
+for kind, effs, seed, kind_cases in datasets:
     did = '%s:%s:%d' % (kind, '+'.join(effs) or 'none', seed)
-    if did in done or (only_kinds and kind not in only_kinds) or (only_effects and kind == 'one' and effs[0] not in only_effects):
+    if did in done or (only_kinds and kind not in only_kinds) or (only_effects and kind in ('one', 'curving') and effs[0] not in only_effects):
         continue
     rng = random.Random(seed)
-    case = cases[seed % len(cases)]
+    case = kind_cases[seed % len(kind_cases)]
     noise = round(rng.uniform(0.01, 0.05), 4)
     meas = os.path.join(work, 'm%d.csv' % seed)
     cmd = [rw, 'gap', 'synth', '--case', case, '--noise', str(noise), '--seed', str(seed), '--out', meas]
@@ -108,6 +117,11 @@ for e in effects:
     lines.append('| %s | %d | ranked first / median held-out shrink | %.0f %% / %.0f %% | >= 80 %% / >= 50 %% |'
                  % (e, len(rs), 100 * first, 100 * med))
     ok_all &= first >= 0.8 and med >= 0.5
+    rs = [r for r in rows if r['kind'] == 'curving' and r['effects'] == e]
+    if rs:
+        lines.append('| %s on the curving cases (not judged) | %d | ranked first / median held-out shrink | %.0f %% / %.0f %% | - |'
+                     % (e, len(rs), 100 * sum(1 for r in rs if r['true_rank'] == '1') / len(rs),
+                        100 * statistics.median([float(r['true_shrink'] or 0) for r in rs])))
 rs = [r for r in rows if r['kind'] == 'none']
 if rs:
     frac = sum(1 for r in rs if r['significant'] == '0') / len(rs)
