@@ -132,9 +132,9 @@ int sim_table_build(sim_table *t, const dyn_profile *wl, const dyn_profile *wr, 
 int sim_field_side(const sim_table *t, int side, double y, double zw, double rl, double dzr, double kp_epsilon,
                    sim_side *out)
 {
-    dyn_gap_zone z[2 * DYN_CONTACT_MAX_POINTS];
+    dyn_gap_zone z[SIM_MAX_ZONES];
     int n = 0;
-    if (dyn_gap_field_zones(t->field, side, y, zw, rl, dzr, kp_epsilon, ZONE_PROMINENCE_MM, z, 2 * DYN_CONTACT_MAX_POINTS,
+    if (dyn_gap_field_zones(t->field, side, y, zw, rl, dzr, kp_epsilon, ZONE_PROMINENCE_MM, z, SIM_MAX_ZONES,
                             &n))
         return 1;
     out->z_axle = zw, out->roll = rl, out->n = n, out->has_geo = 1;
@@ -259,13 +259,13 @@ int sim_table_side(const sim_table *t, int side, double y, sim_side *out)
         out->roll = (1 - s) * L.roll + s * R.roll;
         /* keep each branch's own reference by folding the pose difference into the gaps */
         int n = 0;
-        for (int j = 0; j < L.n && n < 2 * DYN_CONTACT_MAX_POINTS; j++) {
+        for (int j = 0; j < L.n && n < SIM_MAX_ZONES; j++) {
             sim_cpt c = L.p[j];
             c.gap += (out->z_axle - L.z_axle) + (out->roll - L.roll) * c.yc;
             c.w *= 1 - s;
             out->p[n++] = c;
         }
-        for (int j = 0; j < R.n && n < 2 * DYN_CONTACT_MAX_POINTS; j++) {
+        for (int j = 0; j < R.n && n < SIM_MAX_ZONES; j++) {
             sim_cpt c = R.p[j];
             c.gap += (out->z_axle - R.z_axle) + (out->roll - R.roll) * c.yc;
             c.w *= s;

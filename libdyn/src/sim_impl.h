@@ -25,6 +25,9 @@ typedef struct {
     int shared;      /* the arrays belong to a dyn_table_cache: sim_table_free leaves them */
 } sim_table;
 
+/* Most contact zones of one wheel in one evaluation (the gap field's basins and their segments). */
+#define SIM_MAX_ZONES (2 * DYN_CONTACT_MAX_POINTS)
+
 /* Interpolated data of one contact candidate (rigid table pose at that side's lateral shift). */
 typedef struct {
     double gap, yc, zc, r, delta, yw, yr, zr, A, B;
@@ -37,9 +40,9 @@ typedef struct {
 typedef struct {
     double z_axle, roll; /* rigid pose at that shift */
     int n;
-    sim_cpt p[2 * DYN_CONTACT_MAX_POINTS];
+    sim_cpt p[SIM_MAX_ZONES];
     int has_geo;         /* geo[] holds each point's geometry (gap field) */
-    dyn_contact_point geo[2 * DYN_CONTACT_MAX_POINTS];
+    dyn_contact_point geo[SIM_MAX_ZONES];
 } sim_side;
 
 /* Hertz shape and Kalker coefficient lookups (log-spaced grids). */
