@@ -7,9 +7,10 @@
  *    that frame: carbody and bogies y, z, roll, pitch, yaw; wheelsets y, z, roll, yaw and spin (1 spin
  *    for a conventional wheelset, 2 for IRW / differential). Inertial terms: centrifugal v^2 curvature and
  *    gravity in the canted frame (so the cant deficiency drives the lateral load), yaw acceleration
- *    v^2 dcurvature/ds in transitions. Gyroscopic terms of the wheelset spin are neglected.
+ *    v^2 dcurvature/ds in transitions; gyroscopic moments of the wheelset spin (roll -Is W (V k + yaw'),
+ *    yaw +Is W roll').
  *  - Wheelset vertical and roll are DOFs on elastic contact: at every contact candidate (from the contact
- *    tables, up to 4 per wheel) the normal approach is computed from the wheelset's z and roll relative to
+ *    tables, up to 4 per wheel, or the gap field's zones, up to 8) the normal approach is computed from the wheelset's z and roll relative to
  *    the rigid table pose and the Hertz normal force follows from it (two-point contact: both points carry
  *    load; flange contact is resolved through its elastic force, nothing is clipped), with a small normal
  *    contact damping. Creepages come from the wheelset's rigid motion at each contact point.
