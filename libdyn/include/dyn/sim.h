@@ -13,7 +13,8 @@
  *    tables, up to 4 per wheel, or the gap field's zones, up to 8) the normal approach is computed from
  *    the wheelset's z and roll relative to the rigid table pose and the Hertz normal force follows from
  *    it (two-point contact: both points carry load; flange contact is resolved through its elastic
- *    force, nothing is clipped), with a small normal contact damping. Creepages come from the wheelset's rigid motion at each contact point.
+ *    force, nothing is clipped), with a small normal contact damping. Creepages come from the
+ *    wheelset's rigid motion at each contact point.
  *  - Contact tables (dyn/contact_table.h, roll free, yaw 0) are built once per distinct (wheel profiles,
  *    rail profiles, inclination) at dyn_sim_create; each wheel uses its own rail's lateral offset (gauge,
  *    irregularities, flexible rail), so the two sides are evaluated at their own lateral shift.
