@@ -18,19 +18,18 @@ static int on_sample(const dyn_sim_sample *s, const dyn_sim_patch *p, size_t np,
 {
     tally *t = user;
     long counted = 0;
+    double q = 0, n_vert = 0;
     for (int k = 0; k < DYN_VEH_NWS; k++)
         for (int sd = 0; sd < 2; sd++) {
-            counted += s->ws[k].w[sd].n_contact;
-            if (s->ws[k].w[sd].n_contact > t->most_per_wheel) t->most_per_wheel = s->ws[k].w[sd].n_contact;
+            const dyn_wheel_sample *w = &s->ws[k].w[sd];
+            counted += w->n_contact, q += w->Q_N;
+            if (w->n_contact > t->most_per_wheel) t->most_per_wheel = w->n_contact;
         }
     t->samples++;
     t->patches += (long)np, t->counted += counted;
     if ((long)np != counted) t->short_samples++;
     /* the patches' normal loads against the vertical loads of the wheels: contact angles are small on
      * the tread, so sum N cos(angle) ~ sum Q; a dropped patch shows as a deficit */
-    double q = 0, n_vert = 0;
-    for (int k = 0; k < DYN_VEH_NWS; k++)
-        for (int sd = 0; sd < 2; sd++) q += s->ws[k].w[sd].Q_N;
     for (size_t i = 0; i < np; i++) n_vert += p[i].patch.N * cos(p[i].patch.geo.contact_angle_rad);
     double rel = q > 0 ? fabs(n_vert - q) / q : 1;
     if (rel > t->worst_load_rel) t->worst_load_rel = rel;
