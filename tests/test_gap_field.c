@@ -5,7 +5,8 @@
  *  2. a 1:20 cone with a 3 mm, 0.004 mm ripple on the same crown: several basins whose depths swap as
  *     the wheelset shifts. The Hertz load of the zones must be a continuous function of the shift (as
  *     the elastic contact it models): the largest change between shifts 0.1 um apart must be about a
- *     tenth of the largest between shifts 1 um apart, which no jump satisfies. */
+ *     tenth of the largest between shifts 1 um apart, which no jump satisfies; again with 2 mm waves,
+ *     whose 5-7 basins give more zones than the 8 a wheel once had room for. */
 #include "dyn/contact.h"
 #include "dyn/error.h"
 #include "dyn/hertz.h"
@@ -19,11 +20,12 @@
 #endif
 
 static const double RAIL_R = 300.0, WHEEL_R = 60.0, WHEEL_SC = -10.0, LAMBDA = 1.0 / 20.0;
-static const double RIPPLE_MM = 0.004, RIPPLE_L_MM = 3.0;
+static const double RIPPLE_MM = 0.004;
+static double ripple_l_mm = 3.0; /* ripple wavelength of the cone in use */
 static const double KP_EPS = 0.55, PROMINENCE_MM = 0.02;
 static double crown(double y) { return RAIL_R - sqrt(RAIL_R * RAIL_R - y * y); }
 static double wheel_circle(double S) { return -WHEEL_R + sqrt(WHEEL_R * WHEEL_R - (S - WHEEL_SC) * (S - WHEEL_SC)); }
-static double rippled_cone(double S) { return -LAMBDA * S + RIPPLE_MM * cos(2 * M_PI * S / RIPPLE_L_MM); }
+static double rippled_cone(double S) { return -LAMBDA * S + RIPPLE_MM * cos(2 * M_PI * S / ripple_l_mm); }
 
 /* geometry with the given wheel on both sides, rails 750 mm either side of the centre */
 static dyn_contact_geom *geom(double (*wheel)(double), dyn_profile **w, dyn_profile **r)
@@ -92,9 +94,9 @@ static double worst_change(const dyn_gap_field *f, double z, double h, double *a
 {
     double prev = NAN, worst = 0;
     for (double y = -0.6; y <= 0.6; y += h) {
-        dyn_gap_zone zones[8];
+        dyn_gap_zone zones[DYN_GAP_FIELD_MAX_ZONES];
         int n = 0;
-        CHECK_OK(dyn_gap_field_zones(f, 1, y, z, 0.0, 0.0, KP_EPS, PROMINENCE_MM, zones, 8, &n));
+        CHECK_OK(dyn_gap_field_zones(f, 1, y, z, 0.0, 0.0, KP_EPS, PROMINENCE_MM, zones, DYN_GAP_FIELD_MAX_ZONES, &n));
         if (n > *most_zones) *most_zones = n;
         for (int k = 0; k < n; k++) *split |= zones[k].weight < 1;
         double L = zone_load(zones, n);
@@ -104,8 +106,10 @@ static double worst_change(const dyn_gap_field *f, double z, double h, double *a
     return worst;
 }
 
-static void test_continuous_load(void)
+/* ripple wavelength L_mm; at least min_zones zones somewhere in the sweep */
+static void test_continuous_load(double L_mm, int min_zones)
 {
+    ripple_l_mm = L_mm;
     dyn_profile *w = NULL, *r = NULL;
     dyn_contact_geom *g = geom(rippled_cone, &w, &r);
     dyn_gap_field *f = NULL;
@@ -117,10 +121,10 @@ static void test_continuous_load(void)
     int most_zones = 0, split = 0;
     double w1 = worst_change(f, z, 1e-3, &at1, &most_zones, &split);
     double w2 = worst_change(f, z, 1e-4, &at2, &most_zones, &split);
-    printf("rippled cone: up to %d zones, partly weighted zones %s; largest load change over 1 um %.3f %% (y %.4f "
-           "mm), over 0.1 um %.4f %% (y %.4f mm)\n",
-           most_zones, split ? "present" : "absent", 100 * w1, at1, 100 * w2, at2);
-    CHECK_MSG(split && most_zones >= 2, "the ripple does not split the overlap into basins");
+    printf("rippled cone (%.1f mm waves): up to %d zones, partly weighted zones %s; largest load change over 1 um "
+           "%.3f %% (y %.4f mm), over 0.1 um %.4f %% (y %.4f mm)\n",
+           L_mm, most_zones, split ? "present" : "absent", 100 * w1, at1, 100 * w2, at2);
+    CHECK_MSG(split && most_zones >= min_zones, "the ripple gives %d zones, want >= %d", most_zones, min_zones);
     /* continuous (Lipschitz) load: ten times smaller steps, about ten times smaller largest change;
      * a jump between zone weights (what this guards against) stays the same size */
     CHECK_MSG(w2 < 0.2 * w1, "load jumps: %.3f %% over 1 um, %.3f %% over 0.1 um", 100 * w1, 100 * w2);
@@ -133,6 +137,8 @@ done:
 int main(void)
 {
     test_circle_zone();
-    test_continuous_load();
+    test_continuous_load(3.0, 2);
+    /* shorter waves: 5-7 basins, more segments (zones) than the 8 a wheel once had room for */
+    test_continuous_load(2.0, 9);
     TEST_MAIN_END();
 }

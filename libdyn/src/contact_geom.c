@@ -668,22 +668,21 @@ static void emit_zone(const zone_ctx *c, size_t lo, size_t hi, double w, dyn_gap
     if (!(depth > 0)) return;
     /* Kik-Piotrowski centre of the virtual penetration eps*depth within the zone */
     double cut = -(1.0 - eps) * depth, sw = 0, ss = 0;
-    size_t q0 = hi + 1, q1 = lo;
     for (size_t q = lo; q <= hi; q++)
-        if (gap[q] < cut) {
-            sw += cut - gap[q], ss += (cut - gap[q]) * s_w[q];
-            if (q0 > hi) q0 = q;
-            q1 = q;
-        }
+        if (gap[q] < cut) sw += cut - gap[q], ss += (cut - gap[q]) * s_w[q];
     double sref = sw > 0 ? ss / sw : s_w[deep];
-    /* lateral half-width of the virtual-penetration zone (ends interpolated to the cut) */
-    double half_w = 0;
-    if (q0 <= q1) {
-        double sl = s_w[q0], sr = s_w[q1];
-        if (q0 > lo && gap[q0 - 1] != gap[q0]) sl -= (s_w[q0] - s_w[q0 - 1]) * (cut - gap[q0]) / (gap[q0 - 1] - gap[q0]);
-        if (q1 < hi && gap[q1 + 1] != gap[q1]) sr += (s_w[q1 + 1] - s_w[q1]) * (cut - gap[q1]) / (gap[q1 + 1] - gap[q1]);
-        half_w = 0.5 * (sr - sl);
+    /* Lateral half-width of the virtual-penetration zone: half the length under the cut, the gap
+     * linear between samples. A length, not the span from the first to the last sample under the
+     * cut: in a zone of several basins a shallower basin's bottom dipping below the cut then adds
+     * width from zero instead of the whole stretch up to it (a jump of B and the load). */
+    double under = 0;
+    for (size_t q = lo; q < hi; q++) {
+        double ga = gap[q], gb = gap[q + 1], ds = s_w[q + 1] - s_w[q];
+        if (ga < cut && gb < cut) under += ds;
+        else if (ga < cut && gb != HUGE_VAL) under += ds * (cut - ga) / (gb - ga);
+        else if (gb < cut && ga != HUGE_VAL) under += ds * (cut - gb) / (ga - gb);
     }
+    double half_w = 0.5 * under;
     dyn_gap_zone *z = &zones[(*n_zones)++];
     fill_point(c->g, &c->fm, &c->m, c->side, sref, &z->geo);
     z->overlap_mm = depth;
@@ -702,6 +701,20 @@ static void emit_zone(const zone_ctx *c, size_t lo, size_t hi, double w, dyn_gap
         double t = fmin(1.0, (half_w - 2 * DYN_GAP_FIELD_MIN_HALF_W) / (2 * DYN_GAP_FIELD_MIN_HALF_W));
         z->geo.B = (1 - t) * z->geo.B + t * B_zone;
     }
+}
+
+/* A segment [lo, hi] of the gap window and its weight, before it becomes a zone. */
+typedef struct {
+    size_t lo, hi;
+    double w;
+} zone_segment;
+
+/* heaviest first; equal weights in window order (deterministic) */
+static int heavier_segment(const void *a, const void *b)
+{
+    const zone_segment *x = a, *y = b;
+    if (x->w != y->w) return x->w > y->w ? -1 : 1;
+    return x->lo < y->lo ? -1 : x->lo > y->lo ? 1 : (x->hi < y->hi ? -1 : x->hi > y->hi);
 }
 
 int dyn_gap_field_zones(const dyn_gap_field *f, int side, double y, double z_axle, double roll, double rail_dz,
@@ -734,15 +747,19 @@ int dyn_gap_field_zones(const dyn_gap_field *f, int side, double y, double z_axl
     dyn_wheelset_pose pose = {y, z_axle, roll, 0.0};
     make_frame(&pose, &zc.fm);
     zc.m.dz += rail_dz; /* the rail moved down by rail_dz */
+    /* every segment of every run first; zones are made from them at the end */
+    enum { MAX_SEGMENTS = 4 * DYN_GAP_FIELD_MAX_ZONES };
+    zone_segment seg[MAX_SEGMENTS];
+    int nseg = 0;
     size_t i = 0;
-    while (i < n && *n_zones < max_zones) {
+    while (i < n && nseg < MAX_SEGMENTS) {
         if (!(gap[i] < 0)) {
             i++;
             continue;
         }
         size_t j = i;
         while (j < n && gap[j] < 0) j++;
-        enum { MAXB = 2 * DYN_CONTACT_MAX_POINTS };
+        enum { MAXB = DYN_GAP_FIELD_MAX_BASINS };
         size_t blo[MAXB], bhi[MAXB];
         double bdepth[MAXB]; /* each basin's deepest sample overlap */
         int nb = 0;
@@ -775,14 +792,22 @@ int dyn_gap_field_zones(const dyn_gap_field *f, int side, double y, double z_axl
         }
         for (int first = 0; first < nb; first++) {
             double w_left = first == 0 ? 1.0 : beta[first - 1];
-            for (int last = first; last < nb && w_left > 0 && *n_zones < max_zones; last++) {
+            for (int last = first; last < nb && w_left > 0 && nseg < MAX_SEGMENTS; last++) {
                 double w = w_left * (last == nb - 1 ? 1.0 : beta[last]);
-                if (w > 1e-9) emit_zone(&zc, blo[first], bhi[last], w, zones, n_zones);
+                if (w > 1e-9) seg[nseg++] = (zone_segment){blo[first], bhi[last], w};
                 if (last + 1 < nb) w_left *= 1.0 - beta[last];
             }
         }
         i = j;
     }
+    /* More segments than room: leave out the lightest. (Cutting the list at the room instead dropped
+     * whichever segments came last: on a worn tread the whole-run zone, hundreds of kN, came and went
+     * as the flange run split, and a wheelset was thrown off its rails.) */
+    if (nseg > max_zones) {
+        qsort(seg, (size_t)nseg, sizeof seg[0], heavier_segment);
+        nseg = max_zones;
+    }
+    for (int q = 0; q < nseg; q++) emit_zone(&zc, seg[q].lo, seg[q].hi, seg[q].w, zones, n_zones);
     if (gap != stack) free(gap);
     return 0;
 }

@@ -146,9 +146,9 @@ struct dyn_sim {
     int blk_start[NB + 1], blk_len[NB + 1], nblk;
 };
 
-/* Record buffers filled by an output evaluation: room for every zone a wheel can carry (the gap
- * field gives up to 2 * DYN_CONTACT_MAX_POINTS; with 4 per wheel, worn conformal treads with 5-8
- * zones on the leading wheels filled it, and the trailing wheelsets' patches were lost to the wear). */
+/* Record buffers filled by an output evaluation: room for every zone a wheel can carry
+ * (SIM_MAX_ZONES; with 4 per wheel, worn conformal treads with 5-8 zones on the leading wheels
+ * filled it, and the trailing wheelsets' patches were lost to the wear). */
 typedef struct {
     dyn_sim_sample *smp;
     dyn_sim_patch pat[DYN_VEH_NWS * 2 * SIM_MAX_ZONES];

@@ -25,8 +25,10 @@ typedef struct {
     int shared;      /* the arrays belong to a dyn_table_cache: sim_table_free leaves them */
 } sim_table;
 
-/* Most contact zones of one wheel in one evaluation (the gap field's basins and their segments). */
-#define SIM_MAX_ZONES (2 * DYN_CONTACT_MAX_POINTS)
+/* Most contact zones of one wheel in one evaluation (the gap field's basins and their segments). A
+ * run of 8 basins alone has 36 segments: with room for 8 zones, a worn tread's whole-run zone was cut
+ * off whenever the flange run split (docs/theory.md section 8.1). */
+#define SIM_MAX_ZONES DYN_GAP_FIELD_MAX_ZONES
 
 /* Interpolated data of one contact candidate (rigid table pose at that side's lateral shift). */
 typedef struct {

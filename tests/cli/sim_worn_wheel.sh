@@ -3,7 +3,7 @@
 # line's R 400 m class at 85 km/h on the measured worn wheel Car7216 (../shared/reference/measured;
 # every wheel of the vehicle), whose conformal tread makes the contact forces rough at the micrometre
 # scale. The run with a campaign's tolerances (rtol 1e-6, atol 1e-3 mm) and the loose Newton
-# convergence coefficient 1 (solver.newton_conv_coef; 4-14x faster on such wheels) is compared with a
+# convergence coefficient 1 (solver.newton_conv_coef; up to 2x faster on such wheels) is compared with a
 # converged one (rtol 1e-8, atol 1e-5 mm, CVODE's and railwear's default coefficient 0.1):
 # per wheel, the sums over the samples of T-gamma (what the wear laws take) and of |Y| agree within 1 %
 # (wheels carrying at least 5 % of the largest sum), and the RMS difference of Y over every wheel and

@@ -102,11 +102,10 @@ typedef struct {
     double settle_s;
     int max_nonlin_iters;    /* Newton iterations per step before CVODE cuts the step (0: CVODE's 3) */
     double newton_conv_coef; /* Newton convergence test: correction below this fraction of the local
-                                error tolerance (CVODE's nlscoef). Default 0.1, CVODE's own. 1 makes runs
-                                on worn, conformal treads (a right-hand side rough at the micrometre
-                                scale) 4-14x faster at the same accuracy against a converged run, but
-                                a mountain-line variant then failed at 987 km even with the retries, and
-                                the wear-gap fit lost its effect: an option (docs/performance.md) */
+                                error tolerance (CVODE's nlscoef). Default 0.1, CVODE's own. 1 was 4-14x
+                                faster on worn treads while the gap-field zone width jumped (fixed
+                                2026-12-20; now 1.0-2.2x) and made the wear-gap fit lose its effect:
+                                an option (docs/performance.md) */
     dyn_table_cache *table_cache; /* NULL: the run builds its own tables */
     /* Polach creep model in the loop (dyn/creep.h): kA, kS reduction factors and falling friction
      * mu = mu0 [(1 - A) exp(-B w) + A]; defaults 1, 1, 1, 0 (Polach 1999, constant friction). */
