@@ -108,7 +108,8 @@ static double rail_z(const rail_table *r, double y, double *s)
 
 /* Rail top z at rail-profile y on the spline itself (Newton from the table's arc length), for the
  * final refinement where the table's linear interpolation would shift a flat minimum. */
-static double rail_z_exact(const dyn_profile *p, const rail_table *r, double y, double *s_out)
+/* (rp_out, if given: the profile point there, set with s_out) */
+static double rail_z_exact(const dyn_profile *p, const rail_table *r, double y, double *s_out, dyn_profile_point *rp_out)
 {
     double s;
     double z = rail_z(r, y, &s);
@@ -124,6 +125,7 @@ static double rail_z_exact(const dyn_profile *p, const rail_table *r, double y, 
     dyn_profile_eval(p, s, &pt);
     if (fabs(pt.y - y) > 1e-6) return z; /* not converged (steep face): keep the table value */
     if (s_out) *s_out = s;
+    if (rp_out) *rp_out = pt;
     return pt.z;
 }
 
@@ -262,25 +264,25 @@ static void locus_point(const dyn_contact_geom *g, const ws_frame *f, int side, 
 /* Vertical gap at one wheel point: rail surface below minus wheel point. In the rolled rail frame
  * "vertical" is taken along the rail's own z, which is exact for zero rail roll. */
 static double point_gap(const dyn_contact_geom *g, const rail_map *m, int side, const double P[3],
-                        double *yr, double *zr, double *sr, int exact)
+                        double *yr, double *zr, double *sr, dyn_profile_point *rp, int exact)
 {
     double y_r, z_w;
     track_to_rail(m, P[1], P[2], &y_r, &z_w);
-    double zr_top = exact ? rail_z_exact(g->rail[side], &g->rt[side], y_r, sr) : rail_z(&g->rt[side], y_r, sr);
+    double zr_top = exact ? rail_z_exact(g->rail[side], &g->rt[side], y_r, sr, rp) : rail_z(&g->rt[side], y_r, sr);
     if (yr) *yr = y_r;
     if (zr) *zr = zr_top;
     return zr_top == HUGE_VAL ? HUGE_VAL : zr_top - z_w;
 }
 
 static double gap_at_s(const dyn_contact_geom *g, const ws_frame *f, const rail_map *m, int side, double s,
-                       double P[3], double *yr, double *zr, double *sr, dyn_profile_point *wp)
+                       double P[3], double *yr, double *zr, double *sr, dyn_profile_point *wp, dyn_profile_point *rp)
 {
     dyn_profile_point pt;
     dyn_profile_eval(g->wheel[side], s, &pt);
     double dF = pt.ty > 1e-9 ? pt.tz / pt.ty : copysign(1e9, pt.tz);
     locus_point(g, f, side, pt.y, pt.z, dF, P);
     if (wp) *wp = pt;
-    return point_gap(g, m, side, P, yr, zr, sr, 1);
+    return point_gap(g, m, side, P, yr, zr, sr, rp, 1);
 }
 
 /* Brent's minimisation (parabolic steps with golden-section fallback) of the gap on the wheel arc
@@ -292,7 +294,7 @@ static double refine_min(const dyn_contact_geom *g, const ws_frame *f, const rai
     double P[3];
     if (!(b > a)) return a;
     double x = 0.5 * (a + b), w = x, v = x;
-    double fx = gap_at_s(g, f, m, side, x, P, NULL, NULL, NULL, NULL), fw = fx, fv = fx;
+    double fx = gap_at_s(g, f, m, side, x, P, NULL, NULL, NULL, NULL, NULL), fw = fx, fv = fx;
     double d = 0, e = 0;
     for (int it = 0; it < 60; it++) {
         double xm = 0.5 * (a + b);
@@ -317,7 +319,7 @@ static double refine_min(const dyn_contact_geom *g, const ws_frame *f, const rai
             d = cgold * e;
         }
         u = fabs(d) >= tol ? x + d : x + (d > 0 ? tol : -tol);
-        double fu = gap_at_s(g, f, m, side, u, P, NULL, NULL, NULL, NULL);
+        double fu = gap_at_s(g, f, m, side, u, P, NULL, NULL, NULL, NULL, NULL);
         if (fu <= fx) {
             if (u < x) b = x; else a = x;
             v = w, fv = fw, w = x, fw = fx, x = u, fx = fu;
@@ -358,7 +360,7 @@ static void scan_gaps(const dyn_contact_geom *g, const ws_frame *f, const rail_m
     double P[3];
     for (size_t i = 0; i < w->n; i++) {
         locus_point(g, f, side, w->S[i], w->F[i], w->dF[i], P);
-        gaps[i] = point_gap(g, m, side, P, NULL, NULL, NULL, 0);
+        gaps[i] = point_gap(g, m, side, P, NULL, NULL, NULL, NULL, 0);
     }
 }
 
@@ -382,7 +384,7 @@ static int min_gap_arm(const dyn_contact_geom *g, const dyn_wheelset_pose *pose,
                              side ? "right" : "left", pose->y_mm);
     size_t i0 = ib > 0 ? ib - 1 : ib, i1 = ib + 1 < w->n ? ib + 1 : ib;
     double s = refine_min(g, &f, &m, side, w->s[i0], w->s[i1]);
-    double gr = gap_at_s(g, &f, &m, side, s, P, NULL, NULL, NULL, NULL);
+    double gr = gap_at_s(g, &f, &m, side, s, P, NULL, NULL, NULL, NULL, NULL);
     *gap = fmin(best, gr);
     if (droll) {
         /* d(gap)/d(roll) at the fixed wheel point (envelope theorem): rolling by dphi moves the
@@ -405,14 +407,14 @@ static void fill_point(const dyn_contact_geom *g, const ws_frame *f, const rail_
                        dyn_contact_point *cp)
 {
     double P[3], yr, zr, sr = -1;
-    dyn_profile_point wp;
-    cp->gap_mm = gap_at_s(g, f, m, side, s, P, &yr, &zr, &sr, &wp);
+    dyn_profile_point wp, rp;
+    rp.s = NAN; /* set by the exact rail point; else evaluated at sr below */
+    cp->gap_mm = gap_at_s(g, f, m, side, s, P, &yr, &zr, &sr, &wp, &rp);
     cp->x_track = P[0], cp->y_track = P[1], cp->z_track = P[2];
     cp->y_wheel = wp.y, cp->z_wheel = wp.z, cp->s_wheel = s;
     cp->y_rail = yr, cp->z_rail = zr, cp->s_rail = sr;
     cp->rolling_radius_mm = g->track.r0_mm + wp.z;
-    dyn_profile_point rp;
-    dyn_profile_eval(g->rail[side], sr, &rp);
+    if (isnan(rp.s)) dyn_profile_eval(g->rail[side], sr, &rp);
     /* slope of the rail in the track frame, including the rail roll */
     double ty = rp.ty * m->cr + rp.tz * m->sr, tz = -rp.ty * m->sr + rp.tz * m->cr;
     double dzdy_profile = tz / ty;
