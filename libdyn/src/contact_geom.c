@@ -107,8 +107,8 @@ static double rail_z(const rail_table *r, double y, double *s)
 }
 
 /* Rail top z at rail-profile y on the spline itself (Newton from the table's arc length), for the
- * final refinement where the table's linear interpolation would shift a flat minimum. */
-/* (rp_out, if given: the profile point there, set with s_out) */
+ * final refinement where the table's linear interpolation would shift a flat minimum; s_out and
+ * rp_out (if given) get the arc length and the profile point there when the Newton converged. */
 static double rail_z_exact(const dyn_profile *p, const rail_table *r, double y, double *s_out, dyn_profile_point *rp_out)
 {
     double s;
