@@ -132,13 +132,13 @@ typedef struct {
 
 int dyn_gap_field_create(dyn_gap_field **out, const dyn_contact_geom *g, double y_max_mm, double dy_mm);
 void dyn_gap_field_free(dyn_gap_field *f);
-/* Contact zones of one side; returns DYN_EINVAL (message) if y is outside the field. */
 /* Capacity: a run has at most DYN_GAP_FIELD_MAX_BASINS basins (the rest joins the last), i.e. up to
  * 36 segments; a caller with room for DYN_GAP_FIELD_MAX_ZONES gets all of them plus 12 of other runs.
  * When the segments of all runs exceed max_zones, the lightest are left out (their weight x load is
  * then lost, so the load is continuous only while every segment fits). */
 #define DYN_GAP_FIELD_MAX_BASINS 8
 #define DYN_GAP_FIELD_MAX_ZONES 48
+/* Contact zones of one side; returns DYN_EINVAL (message) if y is outside the field. */
 int dyn_gap_field_zones(const dyn_gap_field *f, int side, double y_mm, double z_axle_mm, double roll_rad,
                         double rail_dz_mm, double kp_epsilon, double prominence_mm, dyn_gap_zone *zones,
                         int max_zones, int *n_zones);
