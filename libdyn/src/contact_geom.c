@@ -11,7 +11,7 @@
 
 #define WHEEL_STEP_MM 0.2   /* sampling of the wheel profile for the coarse gap scan (minima refined) */
 #define RAIL_TABLE_STEP_MM 0.01
-#define MAX_WHEEL_SLOPE 11.4 /* |dF/dS| above ~85 deg: the flange back, which never touches */
+#define MAX_WHEEL_SLOPE 11.4 /* dF/dS above ~85 deg (rising): the flange back, which never touches */
 #define PROMINENCE_MM 0.01   /* two gap minima are distinct if the gap rises this much between */
 
 /* One wheel side, sampled: wheel-profile y (S), height F, slope dF/dS and arc length. */
@@ -51,7 +51,10 @@ static int sample_wheel(const dyn_profile *p, wheel_samples *w)
     for (size_t i = 0; i < n; i++) {
         dyn_profile_point pt;
         dyn_profile_eval(p, L * (double)i / (double)(n - 1), &pt);
-        if (pt.ty <= 0 || fabs(pt.tz) > MAX_WHEEL_SLOPE * pt.ty) continue;
+        /* the flange back (F rising steeply toward the tip) never touches; the flange face (F falling)
+         * is kept up to vertical: worn flanks conform to the rail's gauge face, vertical on a 1:20
+         * inclined 60E1, and without those samples the contact on such a wall came and went */
+        if (pt.ty <= 0 || pt.tz > MAX_WHEEL_SLOPE * pt.ty) continue;
         w->S[m] = pt.y, w->F[m] = pt.z, w->dF[m] = pt.tz / pt.ty, w->s[m] = pt.s;
         m++;
     }
@@ -248,14 +251,12 @@ static void locus_point(const dyn_contact_geom *g, const ws_frame *f, int side, 
     double th = 0;
     if (f->e1[1] != 0 || f->e3[0] != 0) {
         /* the wheel normal ~ (-sin th, r', -cos th) in (e1, a, e3) has no track-x component:
-         * e1x sin th + e3x cos th - r' ax = 0 */
-        for (int it = 0; it < 8; it++) {
-            double fv = f->e1[0] * sin(th) + f->e3[0] * cos(th) - rp * f->a[0];
-            double fd = f->e1[0] * cos(th) - f->e3[0] * sin(th);
-            double d = fv / fd;
-            th -= d;
-            if (fabs(d) < 1e-13) break;
-        }
+         * e1x sin th + e3x cos th = r' ax, i.e. A sin(th + phi) = r' ax; the root nearest th = 0.
+         * A flank steeper than the yaw allows (|r' ax| > A, a near-vertical worn flange face) has
+         * none: it gets the nearest angle, the normal as close to axial as the rotation brings it. */
+        double A = hypot(f->e1[0], f->e3[0]), phi = atan2(f->e3[0], f->e1[0]);
+        double c = rp * f->a[0] / A;
+        th = asin(fmax(-0.999, fmin(0.999, c))) - phi;
     }
     double st = th != 0 ? sin(th) : 0.0, ct = th != 0 ? cos(th) : 1.0;
     for (int k = 0; k < 3; k++) P[k] = f->c[k] + u * f->a[k] + r * (st * f->e1[k] + ct * f->e3[k]);
