@@ -1,5 +1,6 @@
 /* Rigid contact geometry against plane geometry: a 1:20 cone on circular rails, circle on circle,
- * and the S1002 / 60E1 1:40 flange-contact onset (PHYSICS.md §4). */
+ * a straight flank at 87 deg on a gauge-corner circle, and the S1002 / 60E1 1:40 flange-contact onset
+ * (PHYSICS.md §4). */
 #include "dyn/contact.h"
 #include "dyn/contact_table.h"
 #include "dyn/error.h"
@@ -8,6 +9,10 @@
 #include "testing.h"
 
 #include <stdlib.h>
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
 
 static const double RAIL_R = 300.0, LAMBDA = 1.0 / 20.0, WHEEL_R = 60.0, WHEEL_SC = -10.0;
 static double cone(double S) { return -LAMBDA * S; }
@@ -144,6 +149,43 @@ static void test_circle_on_circle(void)
     dyn_profile_free(w), dyn_profile_free(r);
 }
 
+/* A worn flange face: a straight flank at 87 deg (every sample steeper than the 85 deg beyond which
+ * the wheel sampling once skipped points, so the geometry could not even be built) touching a 13 mm
+ * gauge-corner circle. Plane geometry: the contact lies where the circle's tangent is at 87 deg,
+ * y = -R sin 87, z = R (1 - cos 87), contact angle 87 deg. */
+static const double CORNER_R = 13.0, FLANK_RAD = 87.0 * M_PI / 180;
+static double flank(double S) { return -tan(FLANK_RAD) * S; }
+static double corner(double y) { return CORNER_R - sqrt(CORNER_R * CORNER_R - y * y); }
+
+static void test_steep_flank(void)
+{
+    dyn_profile *w = make_analytic_profile(DYN_PROFILE_WHEEL, flank, -0.6, 0.6, 0.01);
+    dyn_profile *r = make_analytic_profile(DYN_PROFILE_RAIL, corner, -12.999, 6.0, 0.002);
+    CHECK(w && r);
+    if (!w || !r) return;
+    dyn_track_geom tg = DYN_TRACK_GEOM_INIT;
+    tg.rail_offset_mm[0] = tg.rail_offset_mm[1] = 750.0;
+    dyn_contact_geom *g = NULL;
+    CHECK_OK(dyn_contact_geom_create(&g, w, w, r, r, &tg));
+    for (double dy = -0.2; g && dy <= 0.21; dy += 0.2) {
+        /* the flank's S = 0 sits at rail y = shift */
+        dyn_wheelset_pose pose = {-CORNER_R * sin(FLANK_RAD) + dy, -460.0, 0.0, 0.0};
+        double gap;
+        CHECK_OK(dyn_contact_min_gap(g, &pose, 1, &gap));
+        pose.z_axle_mm += gap;
+        dyn_contact_side side;
+        CHECK_OK(dyn_contact_side_points(g, &pose, 1, 0.5, &side));
+        if (side.n < 1) continue;
+        const dyn_contact_point *cp = &side.pt[side.primary];
+        CHECK_NEAR(cp->y_rail, -CORNER_R * sin(FLANK_RAD), 2e-3);
+        CHECK_NEAR(cp->z_rail, CORNER_R * (1 - cos(FLANK_RAD)), 2e-3);
+        CHECK_NEAR(fabs(cp->contact_angle_rad), FLANK_RAD, 1e-3);
+        CHECK_NEAR(cp->gap_mm, 0.0, 1e-6);
+    }
+    dyn_contact_geom_free(g);
+    dyn_profile_free(w), dyn_profile_free(r);
+}
+
 /* S1002 on 60E1 1:40, gauge 1435, back-to-back 1360: the right flange takes over between 5 and
  * 6.5 mm (PHYSICS.md §4: jumps near 5.6-6 mm), with two-point contact reported at the jump.
  * Flange contact = the primary point on the flange flank, contact angle above 0.6 rad (34 deg);
@@ -215,6 +257,7 @@ int main(void)
 {
     test_cone_on_arc();
     test_circle_on_circle();
+    test_steep_flank();
     test_s1002_60e1();
     TEST_MAIN_END();
 }
