@@ -113,21 +113,35 @@ static void test_cone_on_arc(void)
     dyn_profile_free(w), dyn_profile_free(r);
 }
 
+/* geometry with wheel w and rail r on both sides, rail origins 750 mm from the centre (NULL on error) */
+static dyn_contact_geom *geom_750(const dyn_profile *w, const dyn_profile *r)
+{
+    dyn_track_geom tg = DYN_TRACK_GEOM_INIT;
+    tg.rail_offset_mm[0] = tg.rail_offset_mm[1] = 750.0;
+    dyn_contact_geom *g = NULL;
+    CHECK_OK(dyn_contact_geom_create(&g, w, w, r, r, &tg));
+    return g;
+}
+
+/* the level wheelset at shift y, lowered until its right wheel just touches */
+static dyn_wheelset_pose touching_right(const dyn_contact_geom *g, double y)
+{
+    dyn_wheelset_pose pose = {y, -460.0, 0.0, 0.0};
+    double gap = 0;
+    CHECK_OK(dyn_contact_min_gap(g, &pose, 1, &gap));
+    pose.z_axle_mm += gap;
+    return pose;
+}
+
 static void test_circle_on_circle(void)
 {
     dyn_profile *w = make_analytic_profile(DYN_PROFILE_WHEEL, wheel_circle, -50, 30, 0.1);
     dyn_profile *r = make_analytic_profile(DYN_PROFILE_RAIL, crown, -35, 35, 0.1);
     CHECK(w && r);
     if (!w || !r) return;
-    dyn_track_geom tg = DYN_TRACK_GEOM_INIT;
-    tg.rail_offset_mm[0] = tg.rail_offset_mm[1] = 750.0;
-    dyn_contact_geom *g = NULL;
-    CHECK_OK(dyn_contact_geom_create(&g, w, w, r, r, &tg));
+    dyn_contact_geom *g = geom_750(w, r);
     for (double y = -6; g && y <= 6.01; y += 3) {
-        dyn_wheelset_pose pose = {y, -460.0, 0.0, 0.0};
-        double gap;
-        CHECK_OK(dyn_contact_min_gap(g, &pose, 1, &gap));
-        pose.z_axle_mm += gap; /* now the right wheel just touches */
+        dyn_wheelset_pose pose = touching_right(g, y);
         dyn_contact_side side;
         CHECK_OK(dyn_contact_side_points(g, &pose, 1, 0.5, &side));
         /* plane geometry: wheel circle centre (track) and rail circle centre; the contact point
@@ -163,16 +177,10 @@ static void test_steep_flank(void)
     dyn_profile *r = make_analytic_profile(DYN_PROFILE_RAIL, corner, -12.999, 6.0, 0.002);
     CHECK(w && r);
     if (!w || !r) return;
-    dyn_track_geom tg = DYN_TRACK_GEOM_INIT;
-    tg.rail_offset_mm[0] = tg.rail_offset_mm[1] = 750.0;
-    dyn_contact_geom *g = NULL;
-    CHECK_OK(dyn_contact_geom_create(&g, w, w, r, r, &tg));
+    dyn_contact_geom *g = geom_750(w, r);
     for (double dy = -0.2; g && dy <= 0.21; dy += 0.2) {
         /* the flank's S = 0 sits at rail y = shift */
-        dyn_wheelset_pose pose = {-CORNER_R * sin(FLANK_RAD) + dy, -460.0, 0.0, 0.0};
-        double gap;
-        CHECK_OK(dyn_contact_min_gap(g, &pose, 1, &gap));
-        pose.z_axle_mm += gap;
+        dyn_wheelset_pose pose = touching_right(g, -CORNER_R * sin(FLANK_RAD) + dy);
         dyn_contact_side side;
         CHECK_OK(dyn_contact_side_points(g, &pose, 1, 0.5, &side));
         if (side.n < 1) continue;
