@@ -205,6 +205,7 @@ void dyn_contact_geom_set_rail_motion(dyn_contact_geom *g, int side, double dy, 
 /* Wheelset orientation: columns e1 (rolling direction), a (axle), e3 (down in the wheel plane). */
 typedef struct {
     double e1[3], a[3], e3[3], c[3];
+    double locus_A, locus_phi; /* e1x sin th + e3x cos th = A sin(th + phi), for locus_point */
 } ws_frame;
 
 static void make_frame(const dyn_wheelset_pose *p, ws_frame *f)
@@ -214,6 +215,7 @@ static void make_frame(const dyn_wheelset_pose *p, ws_frame *f)
     f->a[0] = -sy * cr, f->a[1] = cy * cr, f->a[2] = sr;
     f->e3[0] = sy * sr, f->e3[1] = -cy * sr, f->e3[2] = cr;
     f->c[0] = 0, f->c[1] = p->y_mm, f->c[2] = p->z_axle_mm;
+    f->locus_A = hypot(f->e1[0], f->e3[0]), f->locus_phi = atan2(f->e3[0], f->e1[0]);
 }
 
 /* Rail placement of one side: track (y, z) -> rail-profile (y, z) and back. */
@@ -254,9 +256,8 @@ static void locus_point(const dyn_contact_geom *g, const ws_frame *f, int side, 
          * e1x sin th + e3x cos th = r' ax, i.e. A sin(th + phi) = r' ax; the root nearest th = 0.
          * A flank steeper than the yaw allows (|r' ax| > A, a near-vertical worn flange face) has
          * none: it gets the nearest angle, the normal as close to axial as the rotation brings it. */
-        double A = hypot(f->e1[0], f->e3[0]), phi = atan2(f->e3[0], f->e1[0]);
-        double c = rp * f->a[0] / A;
-        th = asin(fmax(-0.999, fmin(0.999, c))) - phi;
+        double c = rp * f->a[0] / f->locus_A;
+        th = asin(fmax(-0.999, fmin(0.999, c))) - f->locus_phi;
     }
     double st = th != 0 ? sin(th) : 0.0, ct = th != 0 ? cos(th) : 1.0;
     for (int k = 0; k < 3; k++) P[k] = f->c[k] + u * f->a[k] + r * (st * f->e1[k] + ct * f->e3[k]);
