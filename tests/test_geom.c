@@ -81,6 +81,23 @@ int main(void)
     CHECK_OK(wear_geom_difference_area(cx, cy, NC, bx, by, 4, &a));
     CHECK_NEAR(a, exact / 2, 1e-9);
 
+    /* a polygon against itself (a frozen rail against its reference), also listed from another
+     * vertex and clockwise: nothing removed, everything shared */
+    double sh_x[NC], sh_y[NC];
+    for (int i = 0; i < NC; i++) sh_x[i] = cx[(i + 7) % NC], sh_y[i] = cy[(i + 7) % NC];
+    CHECK_OK(wear_geom_difference_area(cx, cy, NC, sh_x, sh_y, NC, &a));
+    CHECK_NEAR(a, 0.0, 1e-12);
+    CHECK_OK(wear_geom_intersection_area(cx, cy, NC, sh_x, sh_y, NC, &a));
+    CHECK_NEAR(a, exact, 1e-9);
+    for (int i = 0; i < NC; i++) sh_x[i] = cx[NC - 1 - i], sh_y[i] = cy[NC - 1 - i];
+    CHECK_OK(wear_geom_difference_area(sh_x, sh_y, NC, cx, cy, NC, &a));
+    CHECK_NEAR(a, 0.0, 1e-12);
+    /* one vertex moved 1 outward (R 10 -> 11): a kite of diagonals 2 R sin(2 pi/NC) and 1 more */
+    sh_x[0] = 3.0 + 11.0, sh_y[0] = -7.0;
+    for (int i = 1; i < NC; i++) sh_x[i] = cx[i], sh_y[i] = cy[i];
+    CHECK_OK(wear_geom_difference_area(sh_x, sh_y, NC, cx, cy, NC, &a));
+    CHECK_NEAR(a, 0.5 * 2 * 10 * sin(2 * M_PI / NC) * 1.0, 1e-9);
+
     /* bow-tie: refused, with a message */
     double tx[4] = {0, 1, 1, 0}, ty[4] = {0, 1, 0, 1};
     int simple = -1;

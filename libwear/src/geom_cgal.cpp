@@ -95,6 +95,12 @@ int boolean_area(BoolOp op, const double *ax, const double *ay, size_t na, const
         if (rc) return rc;
         rc = build("B", bx, by, nb, b, true);
         if (rc) return rc;
+        // equal polygons (a frozen rail against its reference): the answer is exact without the
+        // sweep, which is slowest exactly there (every edge overlaps its twin)
+        if (a == b) {
+            *area = op == BoolOp::Difference ? 0.0 : std::fabs(CGAL::to_double(a.area()));
+            return 0;
+        }
         std::vector<PolygonWH> parts;
         if (op == BoolOp::Difference) CGAL::difference(a, b, std::back_inserter(parts));
         else CGAL::intersection(a, b, std::back_inserter(parts));
