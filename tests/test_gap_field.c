@@ -6,7 +6,12 @@
  *     the wheelset shifts. The Hertz load of the zones must be a continuous function of the shift (as
  *     the elastic contact it models): the largest change between shifts 0.1 um apart must be about a
  *     tenth of the largest between shifts 1 um apart, which no jump satisfies; again with 2 mm waves,
- *     whose 5-7 basins give more zones than the 8 a wheel once had room for. */
+ *     whose 5-7 basins give more zones than the 8 a wheel once had room for;
+ *  3. a straight flange wall at 86 and 89.5 deg (a worn flange face) pushed laterally against a rail's gauge
+ *     corner (R 8 mm) above a vertical gauge face, the tread clear: a plane against a circle, so the
+ *     normal approach is the lateral push beyond touching x sin a, at every shift (the zone must
+ *     not appear with the vertical overlap of samples that just passed the vertical face), and the
+ *     load continuous as in 2. */
 #include "dyn/contact.h"
 #include "dyn/error.h"
 #include "dyn/hertz.h"
@@ -134,11 +139,125 @@ done:
     dyn_profile_free(w), dyn_profile_free(r);
 }
 
+/* Wheel: 1:40 tread for S >= WALL_S, a straight wall at wall_deg (deg) rising 15 mm, rounded
+ * (R 3 mm) into a flat flange top; points every ~0.05 mm of arc (a near-vertical wall spans only a
+ * fraction of a mm in S). */
+static double wall_deg = 86.0; /* of the wheel in use */
+static const double WALL_S = -29.5, WALL_RISE = 15.0, TIP_R = 3.0;
+static dyn_profile *walled_wheel(void)
+{
+    enum { NTOP = 200, NTIP = 100, NW = 300, NT = 1190 };
+    static double y[NTOP + NTIP + NW + NT], z[NTOP + NTIP + NW + NT];
+    double a = wall_deg * M_PI / 180.0, F1 = -LAMBDA * WALL_S;
+    double S_w = WALL_S - WALL_RISE / tan(a), F_w = F1 + WALL_RISE; /* top of the wall */
+    /* the rounding: tangent turning from the wall (phi = a) to the flat top (phi = 0) */
+    double S_t = S_w - TIP_R * sin(a), F_t = F_w + TIP_R * (1 - cos(a));
+    size_t n = 0;
+    for (int i = 0; i < NTOP; i++) y[n] = -50.0 + (S_t + 50.0) * i / NTOP, z[n] = F_t, n++;
+    for (int i = 0; i < NTIP; i++) {
+        double phi = a * i / NTIP;
+        y[n] = S_w + TIP_R * (sin(phi) - sin(a)), z[n] = F_w + TIP_R * (cos(phi) - cos(a)), n++;
+    }
+    for (int i = 0; i < NW; i++) y[n] = S_w + (WALL_S - S_w) * i / NW, z[n] = F1 + WALL_RISE * (NW - i) / NW, n++;
+    for (int i = 0; i < NT; i++) y[n] = WALL_S + (30.0 - WALL_S) * i / (NT - 1), z[n] = -LAMBDA * y[n], n++;
+    dyn_profile *p = NULL;
+    if (dyn_profile_create(&p, DYN_PROFILE_WHEEL, y, z, n, "walled wheel")) fprintf(stderr, "%s\n", dyn_error_message());
+    return p;
+}
+
+/* Rail: vertical gauge face at y = -28 from z = 30 up to z = 8, a gauge corner of radius 8 mm
+ * centred at (-20, 8), a flat top (z = 0) to y = 35; points every ~0.05 mm of arc. */
+static const double CORNER_R = 8.0, CORNER_Y = -20.0;
+static dyn_profile *cornered_rail(void)
+{
+    enum { NF = 440, NC = 252, NT = 1100 };
+    static double y[NF + NC + NT], z[NF + NC + NT];
+    size_t n = 0;
+    for (int i = 0; i < NF; i++) y[n] = CORNER_Y - CORNER_R, z[n] = 30.0 - (30.0 - CORNER_R) * i / NF, n++;
+    for (int i = 0; i < NC; i++) {
+        double th = 0.5 * M_PI * i / NC; /* 0 at the face, pi/2 at the top */
+        y[n] = CORNER_Y - CORNER_R * cos(th), z[n] = CORNER_R - CORNER_R * sin(th), n++;
+    }
+    for (int i = 0; i < NT; i++) y[n] = CORNER_Y + 55.0 * i / (NT - 1), z[n] = 0.0, n++;
+    dyn_profile *p = NULL;
+    if (dyn_profile_create(&p, DYN_PROFILE_RAIL, y, z, n, "cornered rail")) fprintf(stderr, "%s\n", dyn_error_message());
+    return p;
+}
+
+/* Normal approach (weighted) of the right wheel's zones on its wall, and their count. */
+static double wall_approach(const dyn_gap_field *f, double y, double z, int *n_wall)
+{
+    dyn_gap_zone zones[DYN_GAP_FIELD_MAX_ZONES];
+    int n = 0;
+    CHECK_OK(dyn_gap_field_zones(f, 1, y, z, 0.0, 0.0, KP_EPS, PROMINENCE_MM, zones, DYN_GAP_FIELD_MAX_ZONES, &n));
+    double dn = 0;
+    *n_wall = 0;
+    for (int k = 0; k < n; k++)
+        if (zones[k].geo.y_wheel < WALL_S + 0.5) {
+            (*n_wall)++;
+            dn = fmax(dn, zones[k].weight * zones[k].overlap_mm * cos(zones[k].geo.contact_angle_rad));
+        }
+    return dn;
+}
+
+static void test_flange_wall(double deg)
+{
+    wall_deg = deg;
+    dyn_profile *w = walled_wheel(), *r = cornered_rail();
+    dyn_contact_geom *g = NULL;
+    dyn_gap_field *f = NULL;
+    if (w && r) {
+        dyn_track_geom tg = DYN_TRACK_GEOM_INIT;
+        tg.rail_offset_mm[0] = tg.rail_offset_mm[1] = 750.0;
+        CHECK_OK(dyn_contact_geom_create(&g, w, w, r, r, &tg));
+    }
+    if (g) CHECK_OK(dyn_gap_field_create(&f, g, 10.0, 0.02));
+    if (!f) goto done;
+    /* axle height: wheel-profile height F is at z = F - 1.5 below the rail top (r0 460 mm), so the
+     * tread (F <= 0.7 over the rail) is at least 0.8 mm clear and only the wall can touch */
+    const double lift = 1.5, z = -460.0 - lift;
+    /* Touching: the tangent point of the wall on the corner circle is at angle a from the top; the
+     * wall's line through it fixes the shift (wheel-profile S + y = rail y, z = F - lift below the top). */
+    double a = wall_deg * M_PI / 180.0, t = tan(a);
+    double yc = CORNER_Y - CORNER_R * sin(a), zc = CORNER_R - CORNER_R * cos(a);
+    double S_c = WALL_S - (zc + lift + LAMBDA * WALL_S) / t; /* wall point at that height */
+    double y0 = yc - S_c;
+    int nw = 0;
+    double before = wall_approach(f, y0 - 0.01, z, &nw);
+    CHECK_MSG(before == 0, "wall zone 0.01 mm before touching (shift %.4f mm): approach %.4f mm", y0 - 0.01, before);
+    /* pushed on, 0.02 .. 0.3 mm, or until the wall's lower end (where the rounding starts) reaches
+     * the vertical face, after which it is a second contact: the normal approach of a plane on a
+     * circle, push x sin a */
+    double z_low = -LAMBDA * WALL_S + WALL_RISE - lift; /* the lower end, rail coordinates */
+    double push_max = fmin(0.3, (z_low - zc) / t - (yc - (CORNER_Y - CORNER_R)));
+    double worst = 0, at = NAN, jump = 0, jat = NAN, prev = NAN;
+    const double h = 1e-4;
+    for (double y = y0 + 0.02; y <= y0 + push_max; y += h) {
+        double dn = wall_approach(f, y, z, &nw), want = (y - y0) * sin(a);
+        double e = fabs(dn - want) / want;
+        if (e > worst) worst = e, at = y - y0;
+        if (!isnan(prev) && fabs(dn - prev) > jump) jump = fabs(dn - prev), jat = y - y0;
+        prev = dn;
+    }
+    printf("flange wall %.1f deg on a gauge corner, pushed up to %.3f mm: normal approach within %.3f %% of push x sin a (worst at push "
+           "%.4f mm); largest change over %.0e mm %.2e mm (push %.4f mm), the plane's %.2e mm\n",
+           wall_deg, push_max, 100 * worst, at, h, jump, jat, h * sin(a));
+    CHECK_MSG(worst < 0.05, "normal approach off by %.1f %% at push %.4f mm", 100 * worst, at);
+    CHECK_MSG(jump < 5 * h * sin(a), "normal approach jumps by %.3g mm at push %.4f mm", jump, jat);
+done:
+    dyn_gap_field_free(f);
+    dyn_contact_geom_free(g);
+    dyn_profile_free(w), dyn_profile_free(r);
+}
+
 int main(void)
 {
     test_circle_zone();
     test_continuous_load(3.0, 2);
     /* shorter waves: 5-7 basins, more segments (zones) than the 8 a wheel once had room for */
     test_continuous_load(2.0, 9);
+    test_flange_wall(86.0);
+    /* beyond the 85 deg cap of the equivalent vertical gap, nearly vertical */
+    test_flange_wall(89.5);
     TEST_MAIN_END();
 }

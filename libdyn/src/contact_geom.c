@@ -28,11 +28,19 @@ typedef struct {
     double *z, *s;
 } rail_table;
 
+/* Gauge face of one rail as y(z): the gauge-most (smallest y) surface at each height. */
+typedef struct {
+    double z0, step;
+    size_t n;
+    double *y;
+} face_table;
+
 struct dyn_contact_geom {
     dyn_track_geom track;
     dyn_profile *wheel[2], *rail[2];
     wheel_samples ws[2];
     rail_table rt[2];
+    face_table ft[2];
 };
 
 static void wheel_samples_free(wheel_samples *w) { free(w->S), free(w->F), free(w->dF), free(w->s); }
@@ -63,6 +71,46 @@ static int sample_wheel(const dyn_profile *p, wheel_samples *w)
         return dyn_error_set(DYN_EINPUT, dyn_profile_source(p), 0,
                              "wheel profile has no usable running surface");
     return 0;
+}
+
+static int build_face_table(const dyn_profile *p, face_table *t)
+{
+    size_t np = dyn_profile_size(p);
+    const double *pz = dyn_profile_z(p);
+    double zmin = HUGE_VAL, zmax = -HUGE_VAL;
+    for (size_t i = 0; i < np; i++) zmin = fmin(zmin, pz[i]), zmax = fmax(zmax, pz[i]);
+    t->z0 = zmin, t->step = RAIL_TABLE_STEP_MM;
+    t->n = (size_t)ceil((zmax - zmin) / t->step) + 1;
+    t->y = malloc(t->n * sizeof(double));
+    if (!t->y) return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
+    for (size_t k = 0; k < t->n; k++) t->y[k] = HUGE_VAL;
+    double L = dyn_profile_length(p);
+    size_t m = (size_t)ceil(L / (0.5 * t->step)) + 1;
+    dyn_profile_point a, b;
+    dyn_profile_eval(p, 0, &a);
+    for (size_t i = 1; i < m; i++) {
+        dyn_profile_eval(p, L * (double)i / (double)(m - 1), &b);
+        double lo = fmin(a.z, b.z), hi = fmax(a.z, b.z);
+        long k0 = (long)ceil((lo - t->z0) / t->step), k1 = (long)floor((hi - t->z0) / t->step);
+        for (long k = k0 < 0 ? 0 : k0; k <= k1 && k < (long)t->n; k++) {
+            double zk = t->z0 + (double)k * t->step;
+            double f = hi > lo ? (zk - a.z) / (b.z - a.z) : 0.0;
+            double yk = a.y + f * (b.y - a.y);
+            if (yk < t->y[k]) t->y[k] = yk;
+        }
+        a = b;
+    }
+    return 0;
+}
+
+static double face_y(const face_table *t, double z)
+{
+    double u = (z - t->z0) / t->step;
+    if (!(u >= 0) || u > (double)(t->n - 1)) return HUGE_VAL;
+    size_t k = (size_t)u;
+    if (k >= t->n - 1) k = t->n - 2;
+    if (t->y[k] == HUGE_VAL || t->y[k + 1] == HUGE_VAL) return HUGE_VAL;
+    return t->y[k] + (u - (double)k) * (t->y[k + 1] - t->y[k]);
 }
 
 static int build_rail_table(const dyn_profile *p, rail_table *r)
@@ -167,6 +215,7 @@ int dyn_contact_geom_create(dyn_contact_geom **out, const dyn_profile *wl, const
         if (rc == 0) rc = dyn_profile_copy(&g->rail[k], r[k]);
         if (rc == 0) rc = sample_wheel(g->wheel[k], &g->ws[k]);
         if (rc == 0) rc = build_rail_table(g->rail[k], &g->rt[k]);
+        if (rc == 0) rc = build_face_table(g->rail[k], &g->ft[k]);
         if (rc == 0 && isnan(g->track.rail_offset_mm[k])) {
             double yg = 0;
             rc = gauge_point(g->rail[k], g->track.gauge_depth_mm, &yg);
@@ -189,6 +238,7 @@ void dyn_contact_geom_free(dyn_contact_geom *g)
         dyn_profile_free(g->rail[k]);
         wheel_samples_free(&g->ws[k]);
         rail_table_free(&g->rt[k]);
+        free(g->ft[k].y);
     }
     free(g);
 }
@@ -586,7 +636,63 @@ struct dyn_gap_field {
     double *g0[2]; /* [ny][ns] gaps of the level wheelset at z_axle = -r0 */
     size_t *win[2]; /* [ny][2] samples [lo, hi) that can touch: gap within WINDOW_MM of the row's minimum */
     double *u[2];  /* signed lateral arm of each wheel sample, mm */
+    double *vk[2]; /* response of each sample's stored gap to the pose's vertical terms: 1, or on a
+                    * steep sample cos a / cos a_c (its normal gap moves by cos a per mm) */
 };
+
+/* Steep wheel samples (a worn flange wall). Beside a vertical gauge face a wall sample has no rail
+ * below it, and one row further it is over the gauge corner with millimetres of vertical overlap:
+ * the vertical gap jumps, and the zone's load with it. On samples steeper than STEEP_DEG the field
+ * therefore holds the gap along the wheel's normal, n (to the rail's gauge side, face_table), as an
+ * equivalent vertical gap n / cos a_c, a_c = min(a, STEEP_CAP_DEG); a zone whose deepest sample is
+ * steep converts back with the same a_c (steep_cos), so its normal approach is n. The cap keeps
+ * 1 / cos a_c <= 11.5: on a wall that turns vertical the neighbouring samples' 1 / cos a would
+ * differ by orders of magnitude and the 3-point parabola through them would not be a depth. It costs
+ * accuracy only in the response to vertical motion, cos a_c instead of cos a (both small).
+ * Below STEEP_DEG (flange root, tread) the vertical gap is kept: there it is continuous. */
+#define STEEP_DEG 75.0
+#define STEEP_CAP_DEG 85.0
+#define STEEP_DF 3.7320508 /* tan STEEP_DEG */
+static double steep_cos(double dF)
+{
+    return fmax(1.0 / sqrt(1.0 + dF * dF), 0.08715574 /* cos STEEP_CAP_DEG */);
+}
+
+/* Signed distance from a wheel point (rail coordinates yr, zr) along the unit direction (dy, dz),
+ * dy > 0 (toward the field side), to the rail's gauge side; HUGE_VAL where there is none. The
+ * fixed-point iteration contracts by |dy_face/dz| dz / dy: fast where the rail is nearly parallel
+ * to the wheel, i.e. wherever the two can touch. */
+static double normal_gap(const face_table *ft, double yr, double zr, double dy, double dz)
+{
+    double yf = face_y(ft, zr);
+    if (yf == HUGE_VAL) return HUGE_VAL;
+    double t = (yf - yr) / dy;
+    for (int it = 0; it < 4; it++) {
+        yf = face_y(ft, zr + t * dz);
+        if (yf == HUGE_VAL) break;
+        t = (yf - yr) / dy;
+    }
+    return t;
+}
+
+static void steep_gaps(const dyn_contact_geom *g, const ws_frame *f, const rail_map *m, int side, double *gaps)
+{
+    const wheel_samples *w = &g->ws[side];
+    double P[3], Q[3];
+    for (size_t i = 0; i < w->n; i++) {
+        double df = w->dF[i];
+        if (!(fabs(df) > STEEP_DF)) continue;
+        /* the wheel point and one 1 mm out along its normal (-dF, 1) / |.| (toward larger radius) */
+        double nrm = sqrt(1.0 + df * df);
+        locus_point(g, f, side, w->S[i], w->F[i], df, P);
+        locus_point(g, f, side, w->S[i] - df / nrm, w->F[i] + 1.0 / nrm, df, Q);
+        double yr, zr, yq, zq;
+        track_to_rail(m, P[1], P[2], &yr, &zr);
+        track_to_rail(m, Q[1], Q[2], &yq, &zq);
+        double n = (yq - yr > 0) ? normal_gap(&g->ft[side], yr, zr, yq - yr, zq - zr) : HUGE_VAL;
+        gaps[i] = n == HUGE_VAL ? HUGE_VAL : n / steep_cos(df);
+    }
+}
 
 int dyn_gap_field_create(dyn_gap_field **out, const dyn_contact_geom *g, double y_max, double dy)
 {
@@ -602,13 +708,18 @@ int dyn_gap_field_create(dyn_gap_field **out, const dyn_contact_geom *g, double 
         f->ns[side] = w->n;
         f->g0[side] = malloc(f->ny * w->n * sizeof(double));
         f->u[side] = malloc(w->n * sizeof(double));
+        f->vk[side] = malloc(w->n * sizeof(double));
         f->win[side] = malloc(2 * f->ny * sizeof(size_t));
-        if (!f->g0[side] || !f->u[side] || !f->win[side]) {
+        if (!f->g0[side] || !f->u[side] || !f->vk[side] || !f->win[side]) {
             rc = dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
             break;
         }
         double sgn = side ? 1.0 : -1.0;
-        for (size_t i = 0; i < w->n; i++) f->u[side][i] = sgn * (0.5 * g->track.b2b_mm - g->track.flange_back_y_mm + w->S[i]);
+        for (size_t i = 0; i < w->n; i++) {
+            double df = w->dF[i];
+            f->u[side][i] = sgn * (0.5 * g->track.b2b_mm - g->track.flange_back_y_mm + w->S[i]);
+            f->vk[side][i] = fabs(df) > STEEP_DF ? 1.0 / sqrt(1.0 + df * df) / steep_cos(df) : 1.0;
+        }
         for (size_t k = 0; k < f->ny; k++) {
             dyn_wheelset_pose p = {f->y0 + (double)k * dy, -g->track.r0_mm, 0.0, 0.0};
             ws_frame fr;
@@ -616,6 +727,7 @@ int dyn_gap_field_create(dyn_gap_field **out, const dyn_contact_geom *g, double 
             rail_map m = make_rail_map(g, side);
             const double *row = f->g0[side] + k * w->n;
             scan_gaps(g, &fr, &m, side, f->g0[side] + k * w->n);
+            steep_gaps(g, &fr, &m, side, f->g0[side] + k * w->n);
             /* only samples near the row's lowest gap can touch: within the pose's vertical terms the
              * gap varies across the wheel by at most |S| * roll (< 1 mm for roll < 0.01 rad) */
             double gmin = HUGE_VAL;
@@ -638,7 +750,7 @@ int dyn_gap_field_create(dyn_gap_field **out, const dyn_contact_geom *g, double 
 void dyn_gap_field_free(dyn_gap_field *f)
 {
     if (!f) return;
-    for (int s = 0; s < 2; s++) free(f->g0[s]), free(f->u[s]), free(f->win[s]);
+    for (int s = 0; s < 2; s++) free(f->g0[s]), free(f->u[s]), free(f->vk[s]), free(f->win[s]);
     free(f);
 }
 
@@ -648,7 +760,7 @@ typedef struct {
     const dyn_contact_geom *g;
     int side;
     double eps;
-    const double *gap, *s_w;
+    const double *gap, *s_w, *dF; /* the window's gaps and wheel samples' arc length, slope */
     size_t n;
     ws_frame fm;
     rail_map m;
@@ -689,6 +801,13 @@ static void emit_zone(const zone_ctx *c, size_t lo, size_t hi, double w, dyn_gap
     double half_w = 0.5 * under;
     dyn_gap_zone *z = &zones[(*n_zones)++];
     fill_point(c->g, &c->fm, &c->m, c->side, sref, &z->geo);
+    /* normal approach; on a steep deepest sample the field held n / steep_cos: undo that, and give
+     * the vertical overlap that the rail point's angle turns into n */
+    double cd = cos(z->geo.contact_angle_rad), dn = depth * cd;
+    if (fabs(c->dF[deep]) > STEEP_DF) {
+        dn = depth * steep_cos(c->dF[deep]);
+        depth = dn / fmax(cd, 1e-6);
+    }
     z->overlap_mm = depth;
     z->geo.gap_mm = -depth;
     z->weight = w;
@@ -699,7 +818,6 @@ static void emit_zone(const zone_ctx *c, size_t lo, size_t hi, double w, dyn_gap
      * the wheel sampling (blended in between): the point's B jumps where the profiles' arcs meet,
      * and in a conformal flange-root zone (metro, R = 100 m) those jumps made the patch width and
      * the load flip from sample to sample (b 5.4 <-> 2 mm) and the integrator chatter. */
-    double dn = depth * cos(z->geo.contact_angle_rad);
     if (eps > 0 && half_w > 2 * DYN_GAP_FIELD_MIN_HALF_W) {
         double B_zone = eps * dn / (half_w * half_w);
         double t = fmin(1.0, (half_w - 2 * DYN_GAP_FIELD_MIN_HALF_W) / (2 * DYN_GAP_FIELD_MIN_HALF_W));
@@ -738,16 +856,16 @@ int dyn_gap_field_zones(const dyn_gap_field *f, int side, double y, double z_axl
     if (f->win[side][2 * k + 2] < w0) w0 = f->win[side][2 * k + 2];
     if (f->win[side][2 * k + 1] > w1) w1 = f->win[side][2 * k + 1];
     size_t n = w1 - w0; /* work on the window of the two rows only */
-    const double *a = f->g0[side] + k * ntot + w0, *b = a + ntot, *u = f->u[side] + w0;
-    const double *s_w = g->ws[side].s + w0;
+    const double *a = f->g0[side] + k * ntot + w0, *b = a + ntot, *u = f->u[side] + w0, *vk = f->vk[side] + w0;
+    const double *s_w = g->ws[side].s + w0, *dF = g->ws[side].dF + w0;
     double stack[4096], *gap = n <= 4096 ? stack : malloc(n * sizeof *gap);
     if (!gap) return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
     for (size_t i = 0; i < n; i++) {
         double ga = a[i], gb = b[i];
-        gap[i] = (ga == HUGE_VAL || gb == HUGE_VAL) ? HUGE_VAL : ga + fr * (gb - ga) - dz - u[i] * roll + rail_dz;
+        gap[i] = (ga == HUGE_VAL || gb == HUGE_VAL) ? HUGE_VAL : ga + fr * (gb - ga) - vk[i] * (dz + u[i] * roll - rail_dz);
     }
     /* runs of overlap, each split at its interior local maxima into basins */
-    zone_ctx zc = {.g = g, .side = side, .eps = eps, .gap = gap, .s_w = s_w, .n = n, .m = make_rail_map(g, side)};
+    zone_ctx zc = {.g = g, .side = side, .eps = eps, .gap = gap, .s_w = s_w, .dF = dF, .n = n, .m = make_rail_map(g, side)};
     dyn_wheelset_pose pose = {y, z_axle, roll, 0.0};
     make_frame(&pose, &zc.fm);
     zc.m.dz += rail_dz; /* the rail moved down by rail_dz */

@@ -107,7 +107,10 @@ int dyn_contact_level(const dyn_contact_geom *g, double y_mm, double yaw_rad, do
  * sample of each side, tabulated over the lateral shift y (rows every dy_mm). The dynamics evaluates a
  * pose (y, z_axle, roll, rail vertical shift) from it by interpolating two rows and adding the rigid
  * vertical terms: gap(S) = g0(y - r0 roll, S) - (z_axle + r0) - u(S) roll + rail_dz, u the signed
- * lateral arm of the sample. The gap below zero forms runs of overlap, each split at its interior
+ * lateral arm of the sample. On wheel samples steeper than 75 deg (a worn flange wall, where the
+ * vertical gap jumps beside a vertical gauge face) the field holds instead the gap along the wheel's
+ * normal, n, as n / cos(min(a, 85 deg)), the vertical terms scaled by cos a / cos(min(a, 85 deg))
+ * (docs/theory.md 8.1). The gap below zero forms runs of overlap, each split at its interior
  * local maxima into basins. Neighbouring basins are separate zones (each of full weight) when the
  * saddle between them is prominent, one zone across when it is not: with beta = the saddle's
  * prominence (the shallower basin's depth above it) / prominence_mm, clamped to [0, 1], the zones of
@@ -126,7 +129,8 @@ typedef struct dyn_gap_field dyn_gap_field;
 
 typedef struct {
     dyn_contact_point geo; /* reference point at the pose; geo.gap_mm = -overlap (vertical) */
-    double overlap_mm;     /* deepest vertical overlap of the zone, > 0 */
+    double overlap_mm;     /* deepest vertical overlap of the zone, > 0; times cos(geo.contact_angle_rad)
+                            * the normal approach (a steep deepest sample: the normal gap's) */
     double weight;         /* 0..1, see above */
 } dyn_gap_zone;
 
