@@ -158,13 +158,15 @@ static double rail_z(const rail_table *r, double y, double *s)
 }
 
 /* Rail top z at rail-profile y on the spline itself (Newton from the table's arc length), for the
- * final refinement where the table's linear interpolation would shift a flat minimum; s_out and
- * rp_out (if given) get the arc length and the profile point there when the Newton converged. */
+ * final refinement where the table's linear interpolation would shift a flat minimum; s_out (if
+ * given) gets the arc length there (the table's when the Newton did not converge), rp_out the
+ * profile point when it converged. */
 static double rail_z_exact(const dyn_profile *p, const rail_table *r, double y, double *s_out, dyn_profile_point *rp_out)
 {
     double s;
     double z = rail_z(r, y, &s);
     if (z == HUGE_VAL) return z;
+    double s_table = s;
     dyn_profile_point pt;
     for (int it = 0; it < 4; it++) {
         dyn_profile_eval(p, s, &pt);
@@ -174,7 +176,10 @@ static double rail_z_exact(const dyn_profile *p, const rail_table *r, double y, 
         if (fabs(ds) < 1e-10) break;
     }
     dyn_profile_eval(p, s, &pt);
-    if (fabs(pt.y - y) > 1e-6) return z; /* not converged (steep face): keep the table value */
+    if (fabs(pt.y - y) > 1e-6) { /* not converged (steep face): keep the table's values */
+        if (s_out) *s_out = s_table;
+        return z;
+    }
     if (s_out) *s_out = s;
     if (rp_out) *rp_out = pt;
     return pt.z;
