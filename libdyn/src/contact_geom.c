@@ -20,31 +20,25 @@ typedef struct {
     double *S, *F, *dF, *s;
 } wheel_samples;
 
-/* Top surface of one rail as z(y) on a uniform grid in rail-profile coordinates, with the arc
- * length of the profile point there (for spline evaluation at the contact). */
+/* One side of a rail's surface on a uniform grid in rail-profile coordinates: for each grid line of
+ * coordinate c the smallest other coordinate v (the top, z(y): the highest surface; the gauge side,
+ * y(z): the gauge-most surface) and the profile's arc length there (for spline evaluation). */
 typedef struct {
-    double y0, step;
+    double c0, step;
     size_t n;
-    double *z, *s;
+    double *v, *s;
 } rail_table;
-
-/* Gauge face of one rail as y(z): the gauge-most (smallest y) surface at each height. */
-typedef struct {
-    double z0, step;
-    size_t n;
-    double *y;
-} face_table;
 
 struct dyn_contact_geom {
     dyn_track_geom track;
     dyn_profile *wheel[2], *rail[2];
     wheel_samples ws[2];
-    rail_table rt[2];
-    face_table ft[2];
+    rail_table rt[2]; /* top, z(y) */
+    rail_table ft[2]; /* gauge side, y(z) */
 };
 
 static void wheel_samples_free(wheel_samples *w) { free(w->S), free(w->F), free(w->dF), free(w->s); }
-static void rail_table_free(rail_table *r) { free(r->z), free(r->s); }
+static void rail_table_free(rail_table *r) { free(r->v), free(r->s); }
 
 static int sample_wheel(const dyn_profile *p, wheel_samples *w)
 {
@@ -73,88 +67,52 @@ static int sample_wheel(const dyn_profile *p, wheel_samples *w)
     return 0;
 }
 
-static int build_face_table(const dyn_profile *p, face_table *t)
+/* by_z 0: the top z(y); 1: the gauge side y(z) */
+static int build_rail_table(const dyn_profile *p, int by_z, rail_table *r)
 {
-    size_t np = dyn_profile_size(p);
-    const double *pz = dyn_profile_z(p);
-    double zmin = HUGE_VAL, zmax = -HUGE_VAL;
-    for (size_t i = 0; i < np; i++) zmin = fmin(zmin, pz[i]), zmax = fmax(zmax, pz[i]);
-    t->z0 = zmin, t->step = RAIL_TABLE_STEP_MM;
-    t->n = (size_t)ceil((zmax - zmin) / t->step) + 1;
-    t->y = malloc(t->n * sizeof(double));
-    if (!t->y) return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
-    for (size_t k = 0; k < t->n; k++) t->y[k] = HUGE_VAL;
-    double L = dyn_profile_length(p);
-    size_t m = (size_t)ceil(L / (0.5 * t->step)) + 1;
-    dyn_profile_point a, b;
-    dyn_profile_eval(p, 0, &a);
-    for (size_t i = 1; i < m; i++) {
-        dyn_profile_eval(p, L * (double)i / (double)(m - 1), &b);
-        double lo = fmin(a.z, b.z), hi = fmax(a.z, b.z);
-        long k0 = (long)ceil((lo - t->z0) / t->step), k1 = (long)floor((hi - t->z0) / t->step);
-        for (long k = k0 < 0 ? 0 : k0; k <= k1 && k < (long)t->n; k++) {
-            double zk = t->z0 + (double)k * t->step;
-            double f = hi > lo ? (zk - a.z) / (b.z - a.z) : 0.0;
-            double yk = a.y + f * (b.y - a.y);
-            if (yk < t->y[k]) t->y[k] = yk;
-        }
-        a = b;
-    }
-    return 0;
-}
-
-static double face_y(const face_table *t, double z)
-{
-    double u = (z - t->z0) / t->step;
-    if (!(u >= 0) || u > (double)(t->n - 1)) return HUGE_VAL;
-    size_t k = (size_t)u;
-    if (k >= t->n - 1) k = t->n - 2;
-    if (t->y[k] == HUGE_VAL || t->y[k + 1] == HUGE_VAL) return HUGE_VAL;
-    return t->y[k] + (u - (double)k) * (t->y[k + 1] - t->y[k]);
-}
-
-static int build_rail_table(const dyn_profile *p, rail_table *r)
-{
-    double ymin, ymax;
-    dyn_profile_y_range(p, &ymin, &ymax);
-    r->y0 = ymin;
+    double cmin = HUGE_VAL, cmax = -HUGE_VAL;
+    const double *pc = by_z ? dyn_profile_z(p) : dyn_profile_y(p);
+    for (size_t i = 0; i < dyn_profile_size(p); i++) cmin = fmin(cmin, pc[i]), cmax = fmax(cmax, pc[i]);
+    r->c0 = cmin;
     r->step = RAIL_TABLE_STEP_MM;
-    r->n = (size_t)ceil((ymax - ymin) / r->step) + 1;
-    r->z = malloc(r->n * sizeof(double));
+    r->n = (size_t)ceil((cmax - cmin) / r->step) + 1;
+    r->v = malloc(r->n * sizeof(double));
     r->s = malloc(r->n * sizeof(double));
-    if (!r->z || !r->s) return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
-    for (size_t k = 0; k < r->n; k++) r->z[k] = HUGE_VAL, r->s[k] = -1;
-    /* walk the spline finely; for each grid line crossed keep the highest (smallest z) surface */
+    if (!r->v || !r->s) return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
+    for (size_t k = 0; k < r->n; k++) r->v[k] = HUGE_VAL, r->s[k] = -1;
+    /* walk the spline finely; for each grid line crossed keep the smallest other coordinate */
     double L = dyn_profile_length(p);
     size_t m = (size_t)ceil(L / (0.5 * r->step)) + 1;
     dyn_profile_point a, b;
     dyn_profile_eval(p, 0, &a);
     for (size_t i = 1; i < m; i++) {
         dyn_profile_eval(p, L * (double)i / (double)(m - 1), &b);
-        double lo = fmin(a.y, b.y), hi = fmax(a.y, b.y);
-        long k0 = (long)ceil((lo - r->y0) / r->step), k1 = (long)floor((hi - r->y0) / r->step);
+        double ca = by_z ? a.z : a.y, cb = by_z ? b.z : b.y, va = by_z ? a.y : a.z, vb = by_z ? b.y : b.z;
+        double lo = fmin(ca, cb), hi = fmax(ca, cb);
+        long k0 = (long)ceil((lo - r->c0) / r->step), k1 = (long)floor((hi - r->c0) / r->step);
         for (long k = k0 < 0 ? 0 : k0; k <= k1 && k < (long)r->n; k++) {
-            double yk = r->y0 + (double)k * r->step;
-            double t = hi > lo ? (yk - a.y) / (b.y - a.y) : 0.0;
-            double zk = a.z + t * (b.z - a.z), sk = a.s + t * (b.s - a.s);
-            if (zk < r->z[k]) r->z[k] = zk, r->s[k] = sk;
+            double ck = r->c0 + (double)k * r->step;
+            double t = hi > lo ? (ck - ca) / (cb - ca) : 0.0;
+            double vk = va + t * (vb - va), sk = a.s + t * (b.s - a.s);
+            if (vk < r->v[k]) r->v[k] = vk, r->s[k] = sk;
         }
         a = b;
     }
     return 0;
 }
 
-/* Rail top z at rail-profile y (linear in the table); HUGE_VAL outside the rail. */
-static double rail_z(const rail_table *r, double y, double *s)
+/* The table's v at coordinate c (linear between grid lines) and the arc length there; HUGE_VAL
+ * outside the rail. */
+static double rail_table_at(const rail_table *r, double c, double *s)
 {
-    double t = (y - r->y0) / r->step;
+    double t = (c - r->c0) / r->step;
     if (!(t >= 0) || t > (double)(r->n - 1)) return HUGE_VAL;
     size_t k = (size_t)t;
     if (k >= r->n - 1) k = r->n - 2;
     double f = t - (double)k;
-    if (r->z[k] == HUGE_VAL || r->z[k + 1] == HUGE_VAL) return HUGE_VAL;
+    if (r->v[k] == HUGE_VAL || r->v[k + 1] == HUGE_VAL) return HUGE_VAL;
     if (s) *s = r->s[k] + f * (r->s[k + 1] - r->s[k]);
-    return r->z[k] + f * (r->z[k + 1] - r->z[k]);
+    return r->v[k] + f * (r->v[k + 1] - r->v[k]);
 }
 
 /* Rail top z at rail-profile y on the spline itself (Newton from the table's arc length), for the
@@ -164,7 +122,7 @@ static double rail_z(const rail_table *r, double y, double *s)
 static double rail_z_exact(const dyn_profile *p, const rail_table *r, double y, double *s_out, dyn_profile_point *rp_out)
 {
     double s;
-    double z = rail_z(r, y, &s);
+    double z = rail_table_at(r, y, &s);
     if (z == HUGE_VAL) return z;
     double s_table = s;
     dyn_profile_point pt;
@@ -219,8 +177,8 @@ int dyn_contact_geom_create(dyn_contact_geom **out, const dyn_profile *wl, const
         rc = dyn_profile_copy(&g->wheel[k], w[k]);
         if (rc == 0) rc = dyn_profile_copy(&g->rail[k], r[k]);
         if (rc == 0) rc = sample_wheel(g->wheel[k], &g->ws[k]);
-        if (rc == 0) rc = build_rail_table(g->rail[k], &g->rt[k]);
-        if (rc == 0) rc = build_face_table(g->rail[k], &g->ft[k]);
+        if (rc == 0) rc = build_rail_table(g->rail[k], 0, &g->rt[k]);
+        if (rc == 0) rc = build_rail_table(g->rail[k], 1, &g->ft[k]);
         if (rc == 0 && isnan(g->track.rail_offset_mm[k])) {
             double yg = 0;
             rc = gauge_point(g->rail[k], g->track.gauge_depth_mm, &yg);
@@ -243,7 +201,7 @@ void dyn_contact_geom_free(dyn_contact_geom *g)
         dyn_profile_free(g->rail[k]);
         wheel_samples_free(&g->ws[k]);
         rail_table_free(&g->rt[k]);
-        free(g->ft[k].y);
+        rail_table_free(&g->ft[k]);
     }
     free(g);
 }
@@ -325,7 +283,7 @@ static double point_gap(const dyn_contact_geom *g, const rail_map *m, int side, 
 {
     double y_r, z_w;
     track_to_rail(m, P[1], P[2], &y_r, &z_w);
-    double zr_top = exact ? rail_z_exact(g->rail[side], &g->rt[side], y_r, sr, rp) : rail_z(&g->rt[side], y_r, sr);
+    double zr_top = exact ? rail_z_exact(g->rail[side], &g->rt[side], y_r, sr, rp) : rail_table_at(&g->rt[side], y_r, sr);
     if (yr) *yr = y_r;
     if (zr) *zr = zr_top;
     return zr_top == HUGE_VAL ? HUGE_VAL : zr_top - z_w;
@@ -403,13 +361,13 @@ static void scan_gaps(const dyn_contact_geom *g, const ws_frame *f, const rail_m
         for (size_t i = 0; i < w->n; i++) {
             double u = sgn * (u0 + w->S[i]), r = r0 + w->F[i];
             double Py = cy + u * ay + r * ey, Pz = cz + u * az + r * ez;
-            double t = ((m->sgn * Py - m->off) - rt->y0) * inv;
+            double t = ((m->sgn * Py - m->off) - rt->c0) * inv;
             if (!(t >= 0) || t >= (double)(rt->n - 1)) {
                 gaps[i] = HUGE_VAL;
                 continue;
             }
             size_t k = (size_t)t;
-            double za = rt->z[k], zb = rt->z[k + 1];
+            double za = rt->v[k], zb = rt->v[k + 1];
             gaps[i] = (za == HUGE_VAL || zb == HUGE_VAL) ? HUGE_VAL : za + (t - (double)k) * (zb - za) - (Pz - m->dz);
         }
         return;
@@ -448,7 +406,7 @@ static int min_gap_arm(const dyn_contact_geom *g, const dyn_wheelset_pose *pose,
          * point by (-(Pz - Cz), (Py - Cy)) dphi; the rail surface below changes by its slope */
         double yr, zr, h = 2 * RAIL_TABLE_STEP_MM;
         track_to_rail(&m, P[1], P[2], &yr, &zr);
-        double z1 = rail_z(&g->rt[side], yr + h, NULL), z0 = rail_z(&g->rt[side], yr - h, NULL);
+        double z1 = rail_table_at(&g->rt[side], yr + h, NULL), z0 = rail_table_at(&g->rt[side], yr - h, NULL);
         double slope = (z1 == HUGE_VAL || z0 == HUGE_VAL) ? 0.0 : m.sgn * (z1 - z0) / (2 * h);
         *droll = -slope * (P[2] - pose->z_axle_mm) - (P[1] - pose->y_mm);
     }
@@ -648,7 +606,7 @@ struct dyn_gap_field {
 /* Steep wheel samples (a worn flange wall). Beside a vertical gauge face a wall sample has no rail
  * below it, and one row further it is over the gauge corner with millimetres of vertical overlap:
  * the vertical gap jumps, and the zone's load with it. On samples steeper than STEEP_DEG the field
- * therefore holds the gap along the wheel's normal, n (to the rail's gauge side, face_table), as an
+ * therefore holds the gap along the wheel's normal, n (to the rail's gauge side, the table ft), as an
  * equivalent vertical gap n / cos a_c, a_c = min(a, STEEP_CAP_DEG); a zone whose deepest sample is
  * steep converts back with the same a_c (steep_cos), so its normal approach is n. The cap keeps
  * 1 / cos a_c <= 11.5: on a wall that turns vertical the neighbouring samples' 1 / cos a would
@@ -667,13 +625,13 @@ static double steep_cos(double dF)
  * dy > 0 (toward the field side), to the rail's gauge side; HUGE_VAL where there is none. The
  * fixed-point iteration contracts by |dy_face/dz| dz / dy: fast where the rail is nearly parallel
  * to the wheel, i.e. wherever the two can touch. */
-static double normal_gap(const face_table *ft, double yr, double zr, double dy, double dz)
+static double normal_gap(const rail_table *ft, double yr, double zr, double dy, double dz)
 {
-    double yf = face_y(ft, zr);
+    double yf = rail_table_at(ft, zr, NULL);
     if (yf == HUGE_VAL) return HUGE_VAL;
     double t = (yf - yr) / dy;
     for (int it = 0; it < 4; it++) {
-        yf = face_y(ft, zr + t * dz);
+        yf = rail_table_at(ft, zr + t * dz, NULL);
         if (yf == HUGE_VAL) break;
         t = (yf - yr) / dy;
     }
