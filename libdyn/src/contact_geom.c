@@ -825,7 +825,7 @@ int dyn_gap_field_zones(const dyn_gap_field *f, int side, double y, double z_axl
     if (!gap) return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
     for (size_t i = 0; i < n; i++) {
         double ga = a[i], gb = b[i];
-        gap[i] = (ga == HUGE_VAL || gb == HUGE_VAL) ? HUGE_VAL : ga + fr * (gb - ga) - vk[i] * dz - vk[i] * (u[i] * roll) + vk[i] * rail_dz;
+        gap[i] = (ga == HUGE_VAL || gb == HUGE_VAL) ? HUGE_VAL : ga + fr * (gb - ga) - vk[i] * (dz + u[i] * roll - rail_dz);
     }
     /* runs of overlap, each split at its interior local maxima into basins */
     zone_ctx zc = {.g = g, .side = side, .eps = eps, .gap = gap, .s_w = s_w, .dF = dF, .n = n, .m = make_rail_map(g, side)};
