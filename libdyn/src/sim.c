@@ -30,6 +30,7 @@
  * the rail's own velocity subtracted on flexible track. Forces on the wheel: Fx t1 + Fy t2 - N n. */
 #include "dyn/sim.h"
 
+#include "dense_lu.h"
 #include "dyn/error.h"
 #include "sim_impl.h"
 
@@ -1390,7 +1391,7 @@ int dyn_sim_run(dyn_sim *S, dyn_sim_callback cb, void *user)
         S->LS = S->A ? SUNLinSol_KLU(S->y, S->A, S->ctx) : NULL;
     } else {
         S->A = SUNDenseMatrix(S->N, S->N, S->ctx);
-        S->LS = SUNLinSol_Dense(S->y, S->A, S->ctx);
+        S->LS = S->A ? dyn_dense_lu_create(S->y, S->A, S->ctx) : NULL; /* (not SUNLinSol_Dense: dense_lu.c) */
     }
     if (!S->A || !S->LS || CVodeSetLinearSolver(S->cv, S->LS, S->A) != CV_SUCCESS)
         return dyn_error_set(DYN_ENUMERIC, NULL, 0, "CVODE linear solver set-up failed");
