@@ -601,7 +601,13 @@ struct dyn_gap_field {
     double *u[2];  /* signed lateral arm of each wheel sample, mm */
     double *vk[2]; /* response of each sample's stored gap to the pose's vertical terms: 1, or on a
                     * steep sample cos a / cos a_c (its normal gap moves by cos a per mm) */
+    /* Blocks of GAP_FIELD_BLOCK samples, so that dyn_gap_field_zones can skip those that cannot
+     * touch: each row's smallest stored gap in the block, and the block's range of arms u. */
+    size_t nblk[2];
+    double *bmin[2];        /* [ny][nblk] */
+    double *bu_lo[2], *bu_hi[2]; /* [nblk] */
 };
+#define GAP_FIELD_BLOCK 16
 
 /* Steep wheel samples (a worn flange wall). Beside a vertical gauge face a wall sample has no rail
  * below it, and one row further it is over the gauge corner with millimetres of vertical overlap:
@@ -675,7 +681,12 @@ int dyn_gap_field_create(dyn_gap_field **out, const dyn_contact_geom *g, double 
         f->u[side] = malloc(w->n * sizeof(double));
         f->vk[side] = malloc(w->n * sizeof(double));
         f->win[side] = malloc(2 * f->ny * sizeof(size_t));
-        if (!f->g0[side] || !f->u[side] || !f->vk[side] || !f->win[side]) {
+        size_t nb = f->nblk[side] = (w->n + GAP_FIELD_BLOCK - 1) / GAP_FIELD_BLOCK;
+        f->bmin[side] = malloc(f->ny * (nb ? nb : 1) * sizeof(double));
+        f->bu_lo[side] = malloc((nb ? nb : 1) * sizeof(double));
+        f->bu_hi[side] = malloc((nb ? nb : 1) * sizeof(double));
+        if (!f->g0[side] || !f->u[side] || !f->vk[side] || !f->win[side] || !f->bmin[side] || !f->bu_lo[side] ||
+            !f->bu_hi[side]) {
             rc = dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
             break;
         }
@@ -684,6 +695,12 @@ int dyn_gap_field_create(dyn_gap_field **out, const dyn_contact_geom *g, double 
             double df = w->dF[i];
             f->u[side][i] = sgn * (0.5 * g->track.b2b_mm - g->track.flange_back_y_mm + w->S[i]);
             f->vk[side][i] = is_steep(df) ? cos_of_slope(df) / steep_cos(df) : 1.0;
+        }
+        for (size_t b = 0; b < nb; b++) {
+            double lo = HUGE_VAL, hi = -HUGE_VAL;
+            for (size_t i = b * GAP_FIELD_BLOCK; i < w->n && i < (b + 1) * GAP_FIELD_BLOCK; i++)
+                lo = fmin(lo, f->u[side][i]), hi = fmax(hi, f->u[side][i]);
+            f->bu_lo[side][b] = lo, f->bu_hi[side][b] = hi;
         }
         for (size_t k = 0; k < f->ny; k++) {
             dyn_wheelset_pose p = {f->y0 + (double)k * dy, -g->track.r0_mm, 0.0, 0.0};
@@ -702,6 +719,11 @@ int dyn_gap_field_create(dyn_gap_field **out, const dyn_contact_geom *g, double 
             while (hi > lo && !(row[hi - 1] < gmin + GAP_FIELD_WINDOW_MM)) hi--;
             f->win[side][2 * k] = lo > 0 ? lo - 1 : 0;
             f->win[side][2 * k + 1] = hi < w->n ? hi + 1 : w->n;
+            for (size_t b = 0; b < nb; b++) {
+                double m = HUGE_VAL;
+                for (size_t i = b * GAP_FIELD_BLOCK; i < w->n && i < (b + 1) * GAP_FIELD_BLOCK; i++) m = fmin(m, row[i]);
+                f->bmin[side][k * nb + b] = m;
+            }
         }
     }
     if (rc) {
@@ -715,7 +737,10 @@ int dyn_gap_field_create(dyn_gap_field **out, const dyn_contact_geom *g, double 
 void dyn_gap_field_free(dyn_gap_field *f)
 {
     if (!f) return;
-    for (int s = 0; s < 2; s++) free(f->g0[s]), free(f->u[s]), free(f->vk[s]), free(f->win[s]);
+    for (int s = 0; s < 2; s++) {
+        free(f->g0[s]), free(f->u[s]), free(f->vk[s]), free(f->win[s]);
+        free(f->bmin[s]), free(f->bu_lo[s]), free(f->bu_hi[s]);
+    }
     free(f);
 }
 
@@ -825,9 +850,34 @@ int dyn_gap_field_zones(const dyn_gap_field *f, int side, double y, double z_axl
     const double *s_w = g->ws[side].s + w0, *dF = g->ws[side].dF + w0;
     double stack[4096], *gap = n <= 4096 ? stack : malloc(n * sizeof *gap);
     if (!gap) return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
-    for (size_t i = 0; i < n; i++) {
-        double ga = a[i], gb = b[i];
-        gap[i] = (ga == HUGE_VAL || gb == HUGE_VAL) ? HUGE_VAL : ga + fr * (gb - ga) - vk[i] * (dz + u[i] * roll - rail_dz);
+    /* The gaps, block by block. A block whose smallest stored gap (of either row: the interpolated
+     * gap is not below both) exceeds the largest vertical term it can see (vk <= 1) cannot overlap:
+     * only its end samples, which a neighbouring run's zone may read, are computed; the rest get
+     * that positive bound. (Most of the window is tread far from the rail; the results are the
+     * same to the bit.) */
+    const size_t nb = f->nblk[side];
+    const double *bmin_a = f->bmin[side] + k * nb, *bmin_b = bmin_a + nb;
+    for (size_t i = 0; i < n;) {
+        size_t blk = (w0 + i) / GAP_FIELD_BLOCK, end = (blk + 1) * GAP_FIELD_BLOCK - w0;
+        if (end > n) end = n;
+        double ma = bmin_a[blk], mb = bmin_b[blk], low = ma < mb ? ma : mb;
+        double ul = f->bu_lo[side][blk] * roll, uh = f->bu_hi[side][blk] * roll;
+        double lift = dz - rail_dz + (ul > uh ? ul : uh);
+        double bound = low - (lift > 0 ? lift : 0.0);
+        if (end - i > 2 && bound > 1e-9) {
+            for (size_t q = i + 1; q + 1 < end; q++) gap[q] = bound;
+            for (size_t q = i; q < end; q += end - i - 1) {
+                double ga = a[q], gb = b[q];
+                gap[q] = (ga == HUGE_VAL || gb == HUGE_VAL) ? HUGE_VAL
+                                                            : ga + fr * (gb - ga) - vk[q] * (dz + u[q] * roll - rail_dz);
+            }
+        } else
+            for (size_t q = i; q < end; q++) {
+                double ga = a[q], gb = b[q];
+                gap[q] = (ga == HUGE_VAL || gb == HUGE_VAL) ? HUGE_VAL
+                                                            : ga + fr * (gb - ga) - vk[q] * (dz + u[q] * roll - rail_dz);
+            }
+        i = end;
     }
     /* runs of overlap, each split at its interior local maxima into basins */
     zone_ctx zc = {.g = g, .side = side, .eps = eps, .gap = gap, .s_w = s_w, .dF = dF, .n = n, .m = make_rail_map(g, side)};
@@ -855,7 +905,8 @@ int dyn_gap_field_zones(const dyn_gap_field *f, int side, double y, double z_axl
             while (hi < j && !(gap[hi] > gap[hi - 1] && (hi + 1 >= j || gap[hi] >= gap[hi + 1]))) hi++;
             if (hi >= j || nb == MAXB - 1) hi = j - 1;
             double d = 0;
-            for (size_t q = lo; q <= hi; q++) d = fmax(d, -gap[q]);
+            for (size_t q = lo; q <= hi; q++)
+                if (-gap[q] > d) d = -gap[q]; /* (not fmax: a libm call in this hot loop) */
             blo[nb] = lo, bhi[nb] = hi, bdepth[nb] = d, nb++;
             if (hi >= j - 1) break;
             lo = hi;
