@@ -720,9 +720,9 @@ int dyn_gap_field_create(dyn_gap_field **out, const dyn_contact_geom *g, double 
             f->win[side][2 * k] = lo > 0 ? lo - 1 : 0;
             f->win[side][2 * k + 1] = hi < w->n ? hi + 1 : w->n;
             for (size_t b = 0; b < nb; b++) {
-                double m = HUGE_VAL;
-                for (size_t i = b * GAP_FIELD_BLOCK; i < w->n && i < (b + 1) * GAP_FIELD_BLOCK; i++) m = fmin(m, row[i]);
-                f->bmin[side][k * nb + b] = m;
+                double mn = HUGE_VAL;
+                for (size_t i = b * GAP_FIELD_BLOCK; i < w->n && i < (b + 1) * GAP_FIELD_BLOCK; i++) mn = fmin(mn, row[i]);
+                f->bmin[side][k * nb + b] = mn;
             }
         }
     }
@@ -852,31 +852,27 @@ int dyn_gap_field_zones(const dyn_gap_field *f, int side, double y, double z_axl
     if (!gap) return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
     /* The gaps, block by block. A block whose smallest stored gap (of either row: the interpolated
      * gap is not below both) exceeds the largest vertical term it can see (vk <= 1) cannot overlap:
-     * only its end samples, which a neighbouring run's zone may read, are computed; the rest get
-     * that positive bound. (Most of the window is tread far from the rail; the results are the
-     * same to the bit.) */
-    const size_t nb = f->nblk[side];
-    const double *bmin_a = f->bmin[side] + k * nb, *bmin_b = bmin_a + nb;
+     * only its end samples, which a neighbouring run's zone may read, are computed, and the search
+     * for runs passes over the rest. (Most of the window is tread clear of the rail; the results
+     * are the same to the bit.) */
+    const size_t nblk = f->nblk[side], b0 = w0 / GAP_FIELD_BLOCK;
+    const double *bmin_a = f->bmin[side] + k * nblk, *bmin_b = bmin_a + nblk;
+    unsigned char clear_stack[512], *clear = n / GAP_FIELD_BLOCK + 2 <= sizeof clear_stack ? clear_stack : malloc(n / GAP_FIELD_BLOCK + 2);
+    if (!clear) {
+        if (gap != stack) free(gap);
+        return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
+    }
     for (size_t i = 0; i < n;) {
         size_t blk = (w0 + i) / GAP_FIELD_BLOCK, end = (blk + 1) * GAP_FIELD_BLOCK - w0;
         if (end > n) end = n;
         double ma = bmin_a[blk], mb = bmin_b[blk], low = ma < mb ? ma : mb;
         double ul = f->bu_lo[side][blk] * roll, uh = f->bu_hi[side][blk] * roll;
         double lift = dz - rail_dz + (ul > uh ? ul : uh);
-        double bound = low - (lift > 0 ? lift : 0.0);
-        if (end - i > 2 && bound > 1e-9) {
-            for (size_t q = i + 1; q + 1 < end; q++) gap[q] = bound;
-            for (size_t q = i; q < end; q += end - i - 1) {
-                double ga = a[q], gb = b[q];
-                gap[q] = (ga == HUGE_VAL || gb == HUGE_VAL) ? HUGE_VAL
-                                                            : ga + fr * (gb - ga) - vk[q] * (dz + u[q] * roll - rail_dz);
-            }
-        } else
-            for (size_t q = i; q < end; q++) {
-                double ga = a[q], gb = b[q];
-                gap[q] = (ga == HUGE_VAL || gb == HUGE_VAL) ? HUGE_VAL
-                                                            : ga + fr * (gb - ga) - vk[q] * (dz + u[q] * roll - rail_dz);
-            }
+        int skip = clear[blk - b0] = end - i > 2 && low - (lift > 0 ? lift : 0.0) > 1e-9;
+        for (size_t q = i; q < end; q += skip ? end - i - 1 : 1) {
+            double ga = a[q], gb = b[q];
+            gap[q] = (ga == HUGE_VAL || gb == HUGE_VAL) ? HUGE_VAL : ga + fr * (gb - ga) - vk[q] * (dz + u[q] * roll - rail_dz);
+        }
         i = end;
     }
     /* runs of overlap, each split at its interior local maxima into basins */
@@ -891,7 +887,8 @@ int dyn_gap_field_zones(const dyn_gap_field *f, int side, double y, double z_axl
     size_t i = 0;
     while (i < n && nseg < MAX_SEGMENTS) {
         if (!(gap[i] < 0)) {
-            i++;
+            size_t blk = (w0 + i) / GAP_FIELD_BLOCK, last = (blk + 1) * GAP_FIELD_BLOCK - w0 - 1;
+            i = clear[blk - b0] && last > i ? last : i + 1; /* (a clear block's last sample is computed) */
             continue;
         }
         size_t j = i;
@@ -947,5 +944,6 @@ int dyn_gap_field_zones(const dyn_gap_field *f, int side, double y, double z_axl
     }
     for (int q = 0; q < nseg; q++) emit_zone(&zc, seg[q].lo, seg[q].hi, seg[q].w, zones, n_zones);
     if (gap != stack) free(gap);
+    if (clear != clear_stack) free(clear);
     return 0;
 }
