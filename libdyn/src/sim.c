@@ -102,6 +102,14 @@ typedef struct {
     double pen0;              /* initial normal approach estimate [mm] */
 } sim_ws;
 
+/* The gap-field zones of one wheel and the inputs they came from (field_side_memo). */
+typedef struct {
+    const sim_table *tb;
+    double in[5]; /* lateral shift, axle height, roll, rail drop, Kik-Piotrowski epsilon */
+    int valid;
+    sim_side side;
+} zone_memo;
+
 struct dyn_sim {
     dyn_vehicle veh;
     dyn_sim_options opt;
@@ -146,6 +154,7 @@ struct dyn_sim {
     dyn_flex_support flex_sup[3]; /* flexible track support: tangent (mean sleeper), outer, inner rail */
     /* colored Jacobian groups: block starts/lengths */
     int blk_start[NB + 1], blk_len[NB + 1], nblk;
+    zone_memo memo[DYN_VEH_NWS][2]; /* last gap-field zones of each wheel (field_side_memo) */
 };
 
 /* Record buffers filled by an output evaluation: room for every zone a wheel can carry
@@ -372,6 +381,24 @@ static void settle_ramp(dyn_track_point *tp, double t, double settle_s)
 }
 
 /* ---------------------------------------------------------------- right-hand side */
+/* sim_field_side through the wheel's memo. The zones depend only on these inputs, and most
+ * evaluations of a finite-difference Jacobian column meet a wheel's inputs unchanged (the column
+ * moves another body, or a rate): those reuse the last result, which is the same to the bit. */
+static int field_side_memo(dyn_sim *S, int ws, int side, const sim_table *tb, double y, double zw, double rl,
+                           double dzr, const sim_side **out)
+{
+    zone_memo *M = &S->memo[ws][side];
+    const double in[5] = {y, zw, rl, dzr, S->opt.material.kp_epsilon};
+    if (!(M->valid && M->tb == tb && memcmp(M->in, in, sizeof in) == 0)) {
+        M->valid = 0;
+        if (sim_field_side(tb, side, y, zw, rl, dzr, in[4], &M->side)) return 1;
+        M->valid = 1, M->tb = tb;
+        memcpy(M->in, in, sizeof in);
+    }
+    *out = &M->side;
+    return 0;
+}
+
 static int eval(dyn_sim *S, double t, const double *y, double *yd, sim_rec *R)
 {
     const dyn_vehicle *veh = &S->veh;
@@ -532,12 +559,13 @@ static int eval(dyn_sim *S, double t, const double *y, double *yd, sim_rec *R)
             }
             sim_side sdat;
             sdat.has_geo = 0;
+            const sim_side *zs = &sdat;
             /* Flexible track: the rigid-table path. With the gap field the moving rail masses (60 kg,
              * 0.7 kg m^2) react to the jumps of its zone positions along the rail head (a zone's lever
              * yr and angle move at once when zones merge or split): Newton failed at steps of 1e-7 s
              * (CV_TOO_MUCH_WORK in the R = 183 m case); the table path blends such jumps over 1 mm. */
             double yl = yw - shift;
-            if (tb->field && !S->td->flex.enabled ? sim_field_side(tb, sd, yl, zw, rl, dzr, S->opt.material.kp_epsilon, &sdat)
+            if (tb->field && !S->td->flex.enabled ? field_side_memo(S, i, sd, tb, yl, zw, rl, dzr, &zs)
                           : sim_table_side(tb, sd, yl, &sdat)) {
                 /* the gap field is indexed by the shift of the wheel's lowest point, y - r0 roll: a
                  * Newton iterate with a wild roll leaves it as well as a real flange climb does */
@@ -551,10 +579,10 @@ static int eval(dyn_sim *S, double t, const double *y, double *yd, sim_rec *R)
             double Fu = 0, Fw = 0, Mth = 0;
             dyn_wheel_sample *wsmp = ws_s ? &ws_s->w[sd] : NULL;
             double Nbest = -1, Fwy = 0, Fwz = 0;
-            for (int kp = 0; kp < sdat.n; kp++) {
-                const sim_cpt *c = &sdat.p[kp];
+            for (int kp = 0; kp < zs->n; kp++) {
+                const sim_cpt *c = &zs->p[kp];
                 double dl = c->delta + sg * rth, cd = cos(dl), sdl = sin(dl);
-                double over = (zw - sdat.z_axle) + (rl - sdat.roll) * c->yc - (dzr + c->yr * rth) - c->gap;
+                double over = (zw - zs->z_axle) + (rl - zs->roll) * c->yc - (dzr + c->yr * rth) - c->gap;
                 double pen = over * cd;
                 if (!(pen > 0)) continue;
                 double A = c->A, Bc = c->B;
@@ -607,7 +635,7 @@ static int eval(dyn_sim *S, double t, const double *y, double *yd, sim_rec *R)
                         pp->wheelset = i;
                         pp->side = sd;
                         dyn_patch *pa = &pp->patch;
-                        if (sdat.has_geo) pa->geo = sdat.geo[kp];
+                        if (zs->has_geo) pa->geo = zs->geo[kp];
                         else sim_table_point(tb, sd, c, &pa->geo);
                         pa->geo.gap_mm = -over;
                         pa->geo.contact_angle_rad = dl;
