@@ -1,9 +1,10 @@
-/* Dense LU solver for CVODE's Newton matrix I - gamma J (see dense_lu.h).
+/* Dense LU solver for CVODE's Newton matrix I - gamma J, and that matrix's element-wise operations
+ * (see dense_lu.h).
  *
  * Why not SUNLinSol_Dense: Debian's libsundials is built without optimisation (every local is
  * kept on the stack), and its dense factorisation and substitution took 28 % of the instructions
  * of bench_sim (66 states, one factorisation every few steps, one substitution per Newton
- * iteration). This is the same textbook algorithm (Golub & Van Loan, Matrix Computations, 3.4:
+ * iteration); its matrix copy and I - gamma J another 4 %. This is the same textbook algorithm (Golub & Van Loan, Matrix Computations, 3.4:
  * Gaussian elimination with partial pivoting, the first largest |pivot| chosen, the multipliers
  * stored below the diagonal) in the same order of operations, so the solutions are the same to
  * the bit; only the compiler's work differs. */
@@ -11,6 +12,7 @@
 
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
 typedef struct {
@@ -118,6 +120,54 @@ static int lu_free(SUNLinearSolver S)
     return SUNLS_SUCCESS;
 }
 
+/* ---- the matrix: SUNDenseMatrix storage, project-compiled copy / zero / scale-add-identity ---- */
+static int same_shape(SUNMatrix A, SUNMatrix B)
+{
+    return A && B && SUNMatGetID(A) == SUNMATRIX_DENSE && SUNMatGetID(B) == SUNMATRIX_DENSE &&
+           SM_ROWS_D(A) == SM_ROWS_D(B) && SM_COLUMNS_D(A) == SM_COLUMNS_D(B);
+}
+
+static int mat_zero(SUNMatrix A)
+{
+    memset(SM_DATA_D(A), 0, (size_t)SM_LDATA_D(A) * sizeof(sunrealtype));
+    return SUNMAT_SUCCESS;
+}
+
+static int mat_copy(SUNMatrix A, SUNMatrix B)
+{
+    if (!same_shape(A, B)) return SUNMAT_ILL_INPUT;
+    memcpy(SM_DATA_D(B), SM_DATA_D(A), (size_t)SM_LDATA_D(A) * sizeof(sunrealtype));
+    return SUNMAT_SUCCESS;
+}
+
+/* A = c A + I */
+static int mat_scale_add_identity(sunrealtype c, SUNMatrix A)
+{
+    sunrealtype **a = SM_COLS_D(A);
+    const sunindextype m = SM_ROWS_D(A), n = SM_COLUMNS_D(A);
+    for (sunindextype j = 0; j < n; j++) {
+        sunrealtype *cj = a[j];
+        for (sunindextype i = 0; i < m; i++) cj[i] *= c;
+        if (j < m) cj[j] += 1.0;
+    }
+    return SUNMAT_SUCCESS;
+}
+
+static SUNMatrix mat_clone(SUNMatrix A) { return dyn_dense_matrix_create(SM_ROWS_D(A), A->sunctx); }
+
+SUNMatrix dyn_dense_matrix_create(sunindextype n, SUNContext ctx)
+{
+    SUNMatrix A = SUNDenseMatrix(n, n, ctx);
+    if (!A) return NULL;
+    /* (CVODE clones A for its saved Jacobian: the clone gets these operations too) */
+    A->ops->clone = mat_clone;
+    A->ops->zero = mat_zero;
+    A->ops->copy = mat_copy;
+    A->ops->scaleaddi = mat_scale_add_identity;
+    return A;
+}
+
+/* ---- the solver ---- */
 SUNLinearSolver dyn_dense_lu_create(N_Vector y, SUNMatrix A, SUNContext ctx)
 {
     if (!y || !A || SUNMatGetID(A) != SUNMATRIX_DENSE || SM_ROWS_D(A) != SM_COLUMNS_D(A) ||

@@ -1418,8 +1418,8 @@ int dyn_sim_run(dyn_sim *S, dyn_sim_callback cb, void *user)
         S->A = SUNSparseMatrix(S->N, S->N, S->jp_col[S->N], CSC_MAT, S->ctx);
         S->LS = S->A ? SUNLinSol_KLU(S->y, S->A, S->ctx) : NULL;
     } else {
-        S->A = SUNDenseMatrix(S->N, S->N, S->ctx);
-        S->LS = S->A ? dyn_dense_lu_create(S->y, S->A, S->ctx) : NULL; /* (not SUNLinSol_Dense: dense_lu.c) */
+        S->A = dyn_dense_matrix_create(S->N, S->ctx); /* (not SUNDenseMatrix / SUNLinSol_Dense: dense_lu.c) */
+        S->LS = S->A ? dyn_dense_lu_create(S->y, S->A, S->ctx) : NULL;
     }
     if (!S->A || !S->LS || CVodeSetLinearSolver(S->cv, S->LS, S->A) != CV_SUCCESS)
         return dyn_error_set(DYN_ENUMERIC, NULL, 0, "CVODE linear solver set-up failed");
