@@ -665,6 +665,14 @@ static void steep_gaps(const dyn_contact_geom *g, const ws_frame *f, const rail_
     }
 }
 
+/* Smallest and largest of v[i] over block b of GAP_FIELD_BLOCK samples (of n). */
+static void block_range(const double *v, size_t n, size_t b, double *lo, double *hi)
+{
+    *lo = HUGE_VAL, *hi = -HUGE_VAL;
+    for (size_t i = b * GAP_FIELD_BLOCK; i < n && i < (b + 1) * GAP_FIELD_BLOCK; i++)
+        *lo = fmin(*lo, v[i]), *hi = fmax(*hi, v[i]);
+}
+
 int dyn_gap_field_create(dyn_gap_field **out, const dyn_contact_geom *g, double y_max, double dy)
 {
     if (!out || !g || !(y_max > 0) || !(dy > 0)) return dyn_error_set(DYN_EINVAL, NULL, 0, "gap field: bad arguments");
@@ -696,12 +704,7 @@ int dyn_gap_field_create(dyn_gap_field **out, const dyn_contact_geom *g, double 
             f->u[side][i] = sgn * (0.5 * g->track.b2b_mm - g->track.flange_back_y_mm + w->S[i]);
             f->vk[side][i] = is_steep(df) ? cos_of_slope(df) / steep_cos(df) : 1.0;
         }
-        for (size_t b = 0; b < nb; b++) {
-            double lo = HUGE_VAL, hi = -HUGE_VAL;
-            for (size_t i = b * GAP_FIELD_BLOCK; i < w->n && i < (b + 1) * GAP_FIELD_BLOCK; i++)
-                lo = fmin(lo, f->u[side][i]), hi = fmax(hi, f->u[side][i]);
-            f->bu_lo[side][b] = lo, f->bu_hi[side][b] = hi;
-        }
+        for (size_t b = 0; b < nb; b++) block_range(f->u[side], w->n, b, &f->bu_lo[side][b], &f->bu_hi[side][b]);
         for (size_t k = 0; k < f->ny; k++) {
             dyn_wheelset_pose p = {f->y0 + (double)k * dy, -g->track.r0_mm, 0.0, 0.0};
             ws_frame fr;
@@ -720,9 +723,8 @@ int dyn_gap_field_create(dyn_gap_field **out, const dyn_contact_geom *g, double 
             f->win[side][2 * k] = lo > 0 ? lo - 1 : 0;
             f->win[side][2 * k + 1] = hi < w->n ? hi + 1 : w->n;
             for (size_t b = 0; b < nb; b++) {
-                double mn = HUGE_VAL;
-                for (size_t i = b * GAP_FIELD_BLOCK; i < w->n && i < (b + 1) * GAP_FIELD_BLOCK; i++) mn = fmin(mn, row[i]);
-                f->bmin[side][k * nb + b] = mn;
+                double unused;
+                block_range(row, w->n, b, &f->bmin[side][k * nb + b], &unused);
             }
         }
     }
@@ -848,8 +850,15 @@ int dyn_gap_field_zones(const dyn_gap_field *f, int side, double y, double z_axl
     size_t n = w1 - w0; /* work on the window of the two rows only */
     const double *a = f->g0[side] + k * ntot + w0, *b = a + ntot, *u = f->u[side] + w0, *vk = f->vk[side] + w0;
     const double *s_w = g->ws[side].s + w0, *dF = g->ws[side].dF + w0;
-    double stack[4096], *gap = n <= 4096 ? stack : malloc(n * sizeof *gap);
-    if (!gap) return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
+    enum { STACK_N = 4096 };
+    double stack[STACK_N], *gap = n <= STACK_N ? stack : malloc(n * sizeof *gap);
+    unsigned char clear_stack[STACK_N / GAP_FIELD_BLOCK + 2]; /* per block: cannot overlap (below) */
+    unsigned char *clear = n <= STACK_N ? clear_stack : malloc(n / GAP_FIELD_BLOCK + 2);
+    if (!gap || !clear) {
+        if (gap != stack) free(gap);
+        if (clear != clear_stack) free(clear);
+        return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
+    }
     /* The gaps, block by block. A block whose smallest stored gap (of either row: the interpolated
      * gap is not below both) exceeds the largest vertical term it can see (vk <= 1) cannot overlap:
      * only its end samples, which a neighbouring run's zone may read, are computed, and the search
@@ -857,11 +866,6 @@ int dyn_gap_field_zones(const dyn_gap_field *f, int side, double y, double z_axl
      * are the same to the bit.) */
     const size_t nblk = f->nblk[side], b0 = w0 / GAP_FIELD_BLOCK;
     const double *bmin_a = f->bmin[side] + k * nblk, *bmin_b = bmin_a + nblk;
-    unsigned char clear_stack[512], *clear = n / GAP_FIELD_BLOCK + 2 <= sizeof clear_stack ? clear_stack : malloc(n / GAP_FIELD_BLOCK + 2);
-    if (!clear) {
-        if (gap != stack) free(gap);
-        return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
-    }
     for (size_t i = 0; i < n;) {
         size_t blk = (w0 + i) / GAP_FIELD_BLOCK, end = (blk + 1) * GAP_FIELD_BLOCK - w0;
         if (end > n) end = n;
@@ -871,7 +875,8 @@ int dyn_gap_field_zones(const dyn_gap_field *f, int side, double y, double z_axl
         int skip = clear[blk - b0] = end - i > 2 && low - (lift > 0 ? lift : 0.0) > 1e-9;
         for (size_t q = i; q < end; q += skip ? end - i - 1 : 1) {
             double ga = a[q], gb = b[q];
-            gap[q] = (ga == HUGE_VAL || gb == HUGE_VAL) ? HUGE_VAL : ga + fr * (gb - ga) - vk[q] * (dz + u[q] * roll - rail_dz);
+            gap[q] = (ga == HUGE_VAL || gb == HUGE_VAL) ? HUGE_VAL
+                                                        : ga + fr * (gb - ga) - vk[q] * (dz + u[q] * roll - rail_dz);
         }
         i = end;
     }

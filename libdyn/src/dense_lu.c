@@ -4,10 +4,10 @@
  * Why not SUNLinSol_Dense: Debian's libsundials is built without optimisation (every local is
  * kept on the stack), and its dense factorisation and substitution took 28 % of the instructions
  * of bench_sim (66 states, one factorisation every few steps, one substitution per Newton
- * iteration); its matrix copy and I - gamma J another 4 %. This is the same textbook algorithm (Golub & Van Loan, Matrix Computations, 3.4:
- * Gaussian elimination with partial pivoting, the first largest |pivot| chosen, the multipliers
- * stored below the diagonal) in the same order of operations, so the solutions are the same to
- * the bit; only the compiler's work differs. */
+ * iteration); its matrix copy and I - gamma J another 4 %. This is the same textbook algorithm
+ * (Golub & Van Loan, Matrix Computations, 3.4: Gaussian elimination with partial pivoting, the
+ * first largest |pivot| chosen, the multipliers stored below the diagonal) in the same order of
+ * operations, so the solutions are the same to the bit; only the compiler's work differs. */
 #include "dense_lu.h"
 
 #include <math.h>
