@@ -11,7 +11,12 @@
  *     corner (R 8 mm) above a vertical gauge face, the tread clear: a plane against a circle, so the
  *     normal approach is the lateral push beyond touching x sin a, at every shift (the zone must
  *     not appear with the vertical overlap of samples that just passed the vertical face), and the
- *     load continuous as in 2. */
+ *     load continuous as in 2;
+ *  4. a conformal stretch (a worn flange or tread that has taken the rail's shape): the circle of 1
+ *     whose gap, beside the basin, is flat over 6 mm at 0.01 mm above the basin's bottom. Pressed in,
+ *     the virtual-penetration cut reaches the flat at once over its whole length; the zone's load must
+ *     still be continuous in the approach (tested as in 2). With the zone's width taken as the
+ *     length under the cut it jumped there (a worn flange: 25 kN within 10 nm of lateral shift). */
 #include "dyn/contact.h"
 #include "dyn/error.h"
 #include "dyn/hertz.h"
@@ -54,13 +59,14 @@ static double touching_height(const dyn_contact_geom *g, double y)
     return pose.z_axle_mm + gap;
 }
 
-/* sum over the zones of weight x Hertz force of the zone's normal approach */
+/* sum over the zones of weight x Hertz force of the zone's normal approach (B raised to 0.02 A
+ * where a conformal zone has B <= 0, as the dynamics do: DYN_CONTACT_MATERIAL_INIT b_min_ratio) */
 static double zone_load(const dyn_gap_zone *z, int n)
 {
     double sum = 0;
     for (int k = 0; k < n; k++) {
-        double N = 0;
-        CHECK_OK(dyn_hertz_force_from_approach(z[k].geo.A, z[k].geo.B, z[k].overlap_mm * cos(z[k].geo.contact_angle_rad),
+        double N = 0, B = fmax(z[k].geo.B, 0.02 * z[k].geo.A);
+        CHECK_OK(dyn_hertz_force_from_approach(z[k].geo.A, B, z[k].overlap_mm * cos(z[k].geo.contact_angle_rad),
                                                dyn_hertz_estar(210000.0, 0.3, 210000.0, 0.3), &N, NULL));
         sum += z[k].weight * N;
     }
@@ -133,6 +139,56 @@ static void test_continuous_load(double L_mm, int min_zones)
     /* continuous (Lipschitz) load: ten times smaller steps, about ten times smaller largest change;
      * a jump between zone weights (what this guards against) stays the same size */
     CHECK_MSG(w2 < 0.2 * w1, "load jumps: %.3f %% over 1 um, %.3f %% over 0.1 um", 100 * w1, 100 * w2);
+done:
+    dyn_gap_field_free(f);
+    dyn_contact_geom_free(g);
+    dyn_profile_free(w), dyn_profile_free(r);
+}
+
+/* Test 4's wheel: the circle, but where its gap to the crown exceeds the basin's bottom by
+ * PLATEAU_MM on the side of larger S, the gap stays at that level for PLATEAU_LEN_MM, then rises
+ * again with the circle's curvature (continuous profile). */
+static const double PLATEAU_MM = 0.01, PLATEAU_LEN_MM = 6.0;
+static double circle_gap(double S) { return crown(S) - wheel_circle(S); }
+static double plateau_wheel(double S)
+{
+    /* the circle's gap is least at S_min = SC (1/R_w) / (1/R_w + 1/R_r), curvature 1/R_w + 1/R_r */
+    double S_min = WHEEL_SC * (1 / WHEEL_R) / (1 / WHEEL_R + 1 / RAIL_R), k = 0.5 * (1 / WHEEL_R + 1 / RAIL_R);
+    double g0 = circle_gap(S_min), S1 = S_min + sqrt(PLATEAU_MM / k), S2 = S1 + PLATEAU_LEN_MM;
+    if (S <= S1) return wheel_circle(S);
+    double g = g0 + PLATEAU_MM + (S > S2 ? k * (S - S2) * (S - S2) : 0.0);
+    return crown(S) - g;
+}
+
+static void test_conformal_plateau(void)
+{
+    dyn_profile *w = NULL, *r = NULL;
+    dyn_contact_geom *g = geom(plateau_wheel, &w, &r);
+    dyn_gap_field *f = NULL;
+    if (g) CHECK_OK(dyn_gap_field_create(&f, g, 10.0, 0.02));
+    if (!f) goto done;
+    double z0 = touching_height(g, 0.0);
+    /* approach 0.012 .. 0.03 mm: the cut reaches the flat at PLATEAU_MM / KP_EPS = 0.018 mm */
+    double worst[2] = {0, 0}, at[2] = {NAN, NAN}, hs[2] = {1e-5, 1e-6};
+    int most = 0;
+    for (int pass = 0; pass < 2; pass++) {
+        double prev = NAN;
+        for (double d = 0.012; d <= 0.03; d += hs[pass]) {
+            dyn_gap_zone zones[DYN_GAP_FIELD_MAX_ZONES];
+            int n = 0;
+            CHECK_OK(dyn_gap_field_zones(f, 1, 0.0, z0 + d, 0.0, 0.0, KP_EPS, PROMINENCE_MM, zones,
+                                         DYN_GAP_FIELD_MAX_ZONES, &n));
+            if (n > most) most = n;
+            double L = zone_load(zones, n);
+            if (!isnan(prev) && prev > 0 && fabs(L - prev) / prev > worst[pass]) worst[pass] = fabs(L - prev) / prev, at[pass] = d;
+            prev = L;
+        }
+    }
+    printf("conformal plateau (%.0f mm at %.3f mm): up to %d zones; largest load change over 10 nm of approach "
+           "%.4f %% (at %.5f mm), over 1 nm %.5f %% (at %.5f mm)\n",
+           PLATEAU_LEN_MM, PLATEAU_MM, most, 100 * worst[0], at[0], 100 * worst[1], at[1]);
+    CHECK_MSG(worst[1] < 0.2 * worst[0], "load jumps: %.4f %% over 10 nm, %.4f %% over 1 nm", 100 * worst[0],
+              100 * worst[1]);
 done:
     dyn_gap_field_free(f);
     dyn_contact_geom_free(g);
@@ -259,5 +315,6 @@ int main(void)
     test_flange_wall(86.0);
     /* beyond the 85 deg cap of the equivalent vertical gap, nearly vertical */
     test_flange_wall(89.5);
+    test_conformal_plateau();
     TEST_MAIN_END();
 }

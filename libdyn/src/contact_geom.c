@@ -608,6 +608,13 @@ struct dyn_gap_field {
     double *bu_lo[2], *bu_hi[2]; /* [nblk] */
 };
 #define GAP_FIELD_BLOCK 16
+/* A zone's width counts a stretch of the gap fully from ZONE_RAMP x the virtual penetration below
+ * the cut on (emit_zone); a parabola's width is then ZONE_RAMP_PARABOLA of its true one:
+ * x0 + ((1 - x0) - (1 - x0^3) / 3) / ZONE_RAMP with x0 = sqrt(1 - ZONE_RAMP). 0.1: the smallest
+ * change of the widths (flat zones 2.6 % wider) that makes the load continuous; 0.5 changed the
+ * worn-wheel outcomes beyond the tests' bounds (docs/theory.md §8.1). */
+#define ZONE_RAMP 0.1
+#define ZONE_RAMP_PARABOLA 0.9745668783635838
 
 /* Steep wheel samples (a worn flange wall). Beside a vertical gauge face a wall sample has no rail
  * below it, and one row further it is over the gauge corner with millimetres of vertical overlap:
@@ -758,6 +765,22 @@ typedef struct {
     rail_map m;
 } zone_ctx;
 
+/* Mean over a stretch of min(1, max(0, h) / ramp), h linear from ha to hb: the weight of that
+ * stretch in a zone's width (emit_zone). */
+static double ramp_mean(double ha, double hb, double ramp)
+{
+    if (ha > hb) {
+        double t = ha;
+        ha = hb, hb = t;
+    }
+    /* piecewise linear in h: 0 below 0, h/ramp up to ramp, 1 above; integrate over [ha, hb] */
+    if (hb - ha < 1e-300) return fmin(1.0, fmax(0.0, ha / ramp));
+    double lo = fmax(ha, 0.0), mid = fmin(hb, ramp), sum = 0;
+    if (mid > lo) sum += (mid * mid - lo * lo) / (2 * ramp);
+    if (hb > ramp) sum += hb - fmax(ha, ramp);
+    return sum / (hb - ha);
+}
+
 static void emit_zone(const zone_ctx *c, size_t lo, size_t hi, double w, dyn_gap_zone *zones, int *n_zones)
 {
     const double *gap = c->gap, *s_w = c->s_w;
@@ -779,18 +802,24 @@ static void emit_zone(const zone_ctx *c, size_t lo, size_t hi, double w, dyn_gap
     for (size_t q = lo; q <= hi; q++)
         if (gap[q] < cut) sw += cut - gap[q], ss += (cut - gap[q]) * s_w[q];
     double sref = sw > 0 ? ss / sw : s_w[deep];
-    /* Lateral half-width of the virtual-penetration zone: half the length under the cut, the gap
-     * linear between samples. A length, not the span from the first to the last sample under the
-     * cut: in a zone of several basins a shallower basin's bottom dipping below the cut then adds
-     * width from zero instead of the whole stretch up to it (a jump of B and the load). */
-    double under = 0;
-    for (size_t q = lo; q < hi; q++) {
+    /* Lateral half-width of the virtual-penetration zone: half the length under the cut, each
+     * stretch of it (the gap linear between samples) counted by how far it is under: fully from
+     * ZONE_RAMP eps delta below the cut on, in proportion above that. Divided by what a parabola
+     * g = B s^2 - delta gives (ZONE_RAMP_PARABOLA of its length), it is exact for a Hertzian zone
+     * and a flat-bottomed conformal zone keeps (nearly) its length; unlike the plain length under the
+     * cut it is continuous in the pose: on a conformal worn flange the gap is flat over millimetres,
+     * and when the cut reached that flat the length jumped by all of it within 10 nm of lateral
+     * shift, B fell and the flange load jumped by 25 kN (coach, R 400 m, the demo's 5 000 km
+     * wheels: the wheelset bounced off the flange at every affordable solver step). Nor is it the
+     * span from the first to the last sample under the cut (a shallower basin's bottom dipping below
+     * the cut would add the whole stretch to it). */
+    double under = 0, ramp = ZONE_RAMP * eps * depth;
+    for (size_t q = lo; q < hi && ramp > 0; q++) {
         double ga = gap[q], gb = gap[q + 1], ds = s_w[q + 1] - s_w[q];
-        if (ga < cut && gb < cut) under += ds;
-        else if (ga < cut && gb != HUGE_VAL) under += ds * (cut - ga) / (gb - ga);
-        else if (gb < cut && ga != HUGE_VAL) under += ds * (cut - gb) / (ga - gb);
+        if (ga == HUGE_VAL || gb == HUGE_VAL || (ga >= cut && gb >= cut)) continue;
+        under += ds * ramp_mean(cut - ga, cut - gb, ramp);
     }
-    double half_w = 0.5 * under;
+    double half_w = 0.5 * under / ZONE_RAMP_PARABOLA;
     dyn_gap_zone *z = &zones[(*n_zones)++];
     fill_point(c->g, &c->fm, &c->m, c->side, sref, &z->geo);
     /* normal approach; on a steep deepest sample the field held n / steep_cos: undo that, and give
