@@ -774,10 +774,11 @@ static double ramp_mean(double ha, double hb, double ramp)
         ha = hb, hb = t;
     }
     /* piecewise linear in h: 0 below 0, h/ramp up to ramp, 1 above; integrate over [ha, hb] */
-    if (hb - ha < 1e-300) return fmin(1.0, fmax(0.0, ha / ramp));
-    double lo = fmax(ha, 0.0), mid = fmin(hb, ramp), sum = 0;
+    /* (no fmin / fmax: libm calls in the zones' inner loop) */
+    if (hb - ha < 1e-300) return ha <= 0 ? 0.0 : ha >= ramp ? 1.0 : ha / ramp;
+    double lo = ha > 0 ? ha : 0.0, mid = hb < ramp ? hb : ramp, sum = 0;
     if (mid > lo) sum += (mid * mid - lo * lo) / (2 * ramp);
-    if (hb > ramp) sum += hb - fmax(ha, ramp);
+    if (hb > ramp) sum += hb - (ha > ramp ? ha : ramp);
     return sum / (hb - ha);
 }
 
@@ -817,7 +818,8 @@ static void emit_zone(const zone_ctx *c, size_t lo, size_t hi, double w, dyn_gap
     for (size_t q = lo; q < hi && ramp > 0; q++) {
         double ga = gap[q], gb = gap[q + 1], ds = s_w[q + 1] - s_w[q];
         if (ga == HUGE_VAL || gb == HUGE_VAL || (ga >= cut && gb >= cut)) continue;
-        under += ds * ramp_mean(cut - ga, cut - gb, ramp);
+        double ha = cut - ga, hb = cut - gb;
+        under += ha >= ramp && hb >= ramp ? ds : ds * ramp_mean(ha, hb, ramp); /* (most stretches: fully) */
     }
     double half_w = 0.5 * under / ZONE_RAMP_PARABOLA;
     dyn_gap_zone *z = &zones[(*n_zones)++];
