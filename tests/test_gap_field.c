@@ -6,7 +6,10 @@
  *     the wheelset shifts. The Hertz load of the zones must be a continuous function of the shift (as
  *     the elastic contact it models): the largest change between shifts 0.1 um apart must be about a
  *     tenth of the largest between shifts 1 um apart, which no jump satisfies; again with 2 mm waves,
- *     whose 5-7 basins give more zones than the 8 a wheel once had room for;
+ *     whose 5-7 basins give more zones than the 8 a wheel once had room for; and with 0.7 mm waves
+     only within 3-4 mm of the centre, pressed 0.08 mm in: one run of more basins (10 at y = 0.26 mm)
+     than the 8 groups it keeps apart, with local maxima appearing and vanishing inside it as it
+     shifts (the rule that joined the basins beyond the 8th to the last jumped there);
  *  3. a straight flange wall at 86 and 89.5 deg (a worn flange face) pushed laterally against a rail's gauge
  *     corner (R 8 mm) above a vertical gauge face, the tread clear: a plane against a circle, so the
  *     normal approach is the lateral push beyond touching x sin a, at every shift (the zone must
@@ -35,7 +38,19 @@ static double ripple_l_mm = 3.0; /* ripple wavelength of the cone in use */
 static const double KP_EPS = 0.55, PROMINENCE_MM = 0.02;
 static double crown(double y) { return RAIL_R - sqrt(RAIL_R * RAIL_R - y * y); }
 static double wheel_circle(double S) { return -WHEEL_R + sqrt(WHEEL_R * WHEEL_R - (S - WHEEL_SC) * (S - WHEEL_SC)); }
-static double rippled_cone(double S) { return -LAMBDA * S + RIPPLE_MM * cos(2 * M_PI * S / ripple_l_mm); }
+static double ripple_window_mm = 0; /* > 0: the ripple only within this distance of the contact centre */
+/* 1 within ripple_window_mm of the cone's contact centre on the crown (S = -RAIL_R LAMBDA), a cosine
+ * taper to 0 over the next 1 mm */
+static double ripple_window(double S)
+{
+    double u = fabs(S + RAIL_R * LAMBDA) - ripple_window_mm;
+    if (ripple_window_mm <= 0 || u <= 0) return 1.0;
+    return u >= 1.0 ? 0.0 : 0.5 * (1 + cos(M_PI * u));
+}
+static double rippled_cone(double S)
+{
+    return -LAMBDA * S + RIPPLE_MM * cos(2 * M_PI * S / ripple_l_mm) * ripple_window(S);
+}
 
 /* geometry with the given wheel on both sides, rails 750 mm either side of the centre */
 static dyn_contact_geom *geom(double (*wheel)(double), dyn_profile **w, dyn_profile **r)
@@ -117,8 +132,8 @@ static double worst_change(const dyn_gap_field *f, double z, double h, double *a
     return worst;
 }
 
-/* ripple wavelength L_mm; at least min_zones zones somewhere in the sweep */
-static void test_continuous_load(double L_mm, int min_zones)
+/* ripple wavelength L_mm, overlap approach_mm at y = 0; at least min_zones zones somewhere in the sweep */
+static void test_continuous_load(double L_mm, double approach_mm, int min_zones)
 {
     ripple_l_mm = L_mm;
     dyn_profile *w = NULL, *r = NULL;
@@ -126,8 +141,8 @@ static void test_continuous_load(double L_mm, int min_zones)
     dyn_gap_field *f = NULL;
     if (g) CHECK_OK(dyn_gap_field_create(&f, g, 10.0, 0.02));
     if (!f) goto done;
-    /* fixed axle height: 0.05 mm overlap at y = 0 (the cone's gap changes by lambda * dy with y) */
-    double z = touching_height(g, 0.0) + 0.05;
+    /* fixed axle height: approach_mm overlap at y = 0 (the cone's gap changes by lambda * dy with y) */
+    double z = touching_height(g, 0.0) + approach_mm;
     double at1 = NAN, at2 = NAN;
     int most_zones = 0, split = 0;
     double w1 = worst_change(f, z, 1e-3, &at1, &most_zones, &split);
@@ -309,9 +324,16 @@ done:
 int main(void)
 {
     test_circle_zone();
-    test_continuous_load(3.0, 2);
+    test_continuous_load(3.0, 0.05, 2);
     /* shorter waves: 5-7 basins, more segments (zones) than the 8 a wheel once had room for */
-    test_continuous_load(2.0, 9);
+    test_continuous_load(2.0, 0.05, 9);
+    /* 0.7 mm waves within 3-4 mm of the centre, pressed 0.08 mm in: 10 or more basins in one run,
+     * more than the DYN_GAP_FIELD_MAX_BASINS groups it keeps apart, with local maxima appearing and vanishing
+     * in its interior (at the tapers) as it shifts, and its edges (no overlap within 5.4 mm of the
+     * centre) clear of the ripple */
+    ripple_window_mm = 3.0;
+    test_continuous_load(0.7, 0.08, 9);
+    ripple_window_mm = 0;
     test_flange_wall(86.0);
     /* beyond the 85 deg cap of the equivalent vertical gap, nearly vertical */
     test_flange_wall(89.5);

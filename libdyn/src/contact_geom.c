@@ -786,16 +786,23 @@ static void emit_zone(const zone_ctx *c, size_t lo, size_t hi, double w, dyn_gap
 {
     const double *gap = c->gap, *s_w = c->s_w;
     double eps = c->eps;
+    /* Depth: the deepest of the segment's local minima, each refined by the parabola through its
+     * sample and the two neighbours, so the overlap varies smoothly with the pose instead of kinking
+     * whenever the deepest sample changes (which would cripple the integrator's step size). The
+     * largest refined depth, not the deepest sample's: where two basins' bottoms are level within
+     * the sampling a sharp and a flat one differ in their refinement, and taking the deepest sample's
+     * made the depth jump by 0.6 um when they swapped (test_gap_field, 0.7 mm waves). */
     size_t deep = lo;
-    for (size_t q = lo; q <= hi; q++)
-        if (gap[q] < gap[deep]) deep = q;
-    double depth = -gap[deep];
-    if (deep > 0 && deep + 1 < c->n && gap[deep - 1] != HUGE_VAL && gap[deep + 1] != HUGE_VAL) {
-        /* parabola through the three samples: the overlap then varies smoothly with the pose
-         * instead of kinking whenever the deepest sample changes (which would cripple the
-         * integrator's step size) */
-        double c2 = gap[deep + 1] - 2 * gap[deep] + gap[deep - 1], c1 = gap[deep + 1] - gap[deep - 1];
-        if (c2 > 0) depth = -(gap[deep] - c1 * c1 / (8 * c2));
+    double depth = 0;
+    for (size_t q = lo; q <= hi; q++) {
+        double gq = gap[q];
+        if (gq == HUGE_VAL || (q > lo && gap[q - 1] < gq) || (q < hi && gap[q + 1] < gq)) continue;
+        double d = -gq;
+        if (q > 0 && q + 1 < c->n && gap[q - 1] != HUGE_VAL && gap[q + 1] != HUGE_VAL) {
+            double c2 = gap[q + 1] - 2 * gq + gap[q - 1], c1 = gap[q + 1] - gap[q - 1];
+            if (c2 > 0) d = -(gq - c1 * c1 / (8 * c2));
+        }
+        if (d > depth) depth = d, deep = q;
     }
     if (!(depth > 0)) return;
     /* Kik-Piotrowski centre of the virtual penetration eps*depth within the zone */
@@ -846,6 +853,18 @@ static void emit_zone(const zone_ctx *c, size_t lo, size_t hi, double w, dyn_gap
         double t = fmin(1.0, (half_w - 2 * DYN_GAP_FIELD_MIN_HALF_W) / (2 * DYN_GAP_FIELD_MIN_HALF_W));
         z->geo.B = (1 - t) * z->geo.B + t * B_zone;
     }
+}
+
+/* k-th smallest (1-based) of v[0..n-1], n <= DYN_GAP_FIELD_MAX_RUN_BASINS (insertion sort of a copy) */
+static double kth_smallest(const double *v, int n, int k)
+{
+    double sorted[DYN_GAP_FIELD_MAX_RUN_BASINS];
+    for (int a = 0; a < n; a++) {
+        int b = a;
+        for (; b > 0 && sorted[b - 1] > v[a]; b--) sorted[b] = sorted[b - 1];
+        sorted[b] = v[a];
+    }
+    return sorted[k - 1];
 }
 
 /* A segment [lo, hi] of the gap window and its weight, before it becomes a zone. */
@@ -929,14 +948,15 @@ int dyn_gap_field_zones(const dyn_gap_field *f, int side, double y, double z_axl
         }
         size_t j = i;
         while (j < n && gap[j] < 0) j++;
-        enum { MAXB = DYN_GAP_FIELD_MAX_BASINS };
-        size_t blo[MAXB], bhi[MAXB];
-        double bdepth[MAXB]; /* each basin's deepest sample overlap */
+        /* every basin of the run first (up to MAX_RUN_BASINS; beyond that the rest joins the last) */
+        enum { MAXB = DYN_GAP_FIELD_MAX_BASINS, MAXR = DYN_GAP_FIELD_MAX_RUN_BASINS };
+        size_t blo[MAXR], bhi[MAXR];
+        double bdepth[MAXR]; /* each basin's deepest sample overlap */
         int nb = 0;
-        for (size_t lo = i; lo < j && nb < MAXB;) {
+        for (size_t lo = i; lo < j && nb < MAXR;) {
             size_t hi = lo + 1; /* basin [lo, hi]: up to the next local maximum or the run's end */
             while (hi < j && !(gap[hi] > gap[hi - 1] && (hi + 1 >= j || gap[hi] >= gap[hi + 1]))) hi++;
-            if (hi >= j || nb == MAXB - 1) hi = j - 1;
+            if (hi >= j || nb == MAXR - 1) hi = j - 1;
             double d = 0;
             for (size_t q = lo; q <= hi; q++)
                 if (-gap[q] > d) d = -gap[q]; /* (not fmax: a libm call in this hot loop) */
@@ -956,10 +976,33 @@ int dyn_gap_field_zones(const dyn_gap_field *f, int side, double y, double z_axl
          * of a run full weight switched at such a swap; on nearly conformal treads two basins 9 mm
          * apart swap constantly, CVODE chattered and, at high flange friction, a trailing wheelset's
          * load ran away: coach, R = 400 m, mu 0.475/0.56, 2.8 MN.) */
-        double beta[MAXB];
+        double prom[MAXR], beta[MAXR];
+        for (int kb = 0; kb + 1 < nb; kb++) prom[kb] = fmin(bdepth[kb], bdepth[kb + 1]) + gap[bhi[kb]];
+        /* A crowded run (more basins than MAXB: the undulations of a worn tread) keeps room by
+         * measuring every saddle's prominence from the (nb - MAXB)-th smallest, t0: the nb - MAXB
+         * least prominent saddles get beta 0 (one zone across) and at most MAXB groups of basins
+         * remain. t0, an order statistic of prominences that vary continuously, is continuous in the
+         * pose, and so is every beta; t0 is 0 while the run has room, which leaves such runs as they
+         * were. (Before, the basins beyond the 8th joined the last, and a ripple's local maximum
+         * appearing anywhere in the run moved that boundary: 0.11 % of the load within 0.1 um of
+         * shift with 0.7 mm waves in test_gap_field, -540 N on a worn tread of the demo.) */
+        double t0 = nb > MAXB ? kth_smallest(prom, nb - 1, nb - MAXB) : 0.0;
         for (int kb = 0; kb + 1 < nb; kb++) {
-            double s_prom = fmin(bdepth[kb], bdepth[kb + 1]) + gap[bhi[kb]];
-            beta[kb] = prom_mm > 0 ? fmin(1.0, fmax(0.0, s_prom / prom_mm)) : 1.0;
+            double s_prom = prom[kb] - t0;
+            beta[kb] = prom_mm > 0 ? fmin(1.0, fmax(0.0, s_prom / prom_mm)) : (nb > MAXB && s_prom <= 0 ? 0.0 : 1.0);
+        }
+        if (nb > MAXB) { /* join the basins across saddles of beta 0 (the segments are the same) */
+            int m = 0;
+            for (int kb = 0; kb < nb; kb++) {
+                if (m > 0 && beta[kb - 1] == 0) {
+                    bhi[m - 1] = bhi[kb];
+                    if (bdepth[kb] > bdepth[m - 1]) bdepth[m - 1] = bdepth[kb];
+                } else {
+                    if (kb > 0) beta[m - 1] = beta[kb - 1];
+                    blo[m] = blo[kb], bhi[m] = bhi[kb], bdepth[m] = bdepth[kb], m++;
+                }
+            }
+            nb = m;
         }
         for (int first = 0; first < nb; first++) {
             double w_left = first == 0 ? 1.0 : beta[first - 1];

@@ -136,11 +136,14 @@ typedef struct {
 
 int dyn_gap_field_create(dyn_gap_field **out, const dyn_contact_geom *g, double y_max_mm, double dy_mm);
 void dyn_gap_field_free(dyn_gap_field *f);
-/* Capacity: a run has at most DYN_GAP_FIELD_MAX_BASINS basins (the rest joins the last), i.e. up to
- * 36 segments; a caller with room for DYN_GAP_FIELD_MAX_ZONES gets all of them plus 12 of other runs.
- * When the segments of all runs exceed max_zones, the lightest are left out (their weight x load is
- * then lost, so the load is continuous only while every segment fits). */
+/* Capacity: a run keeps at most DYN_GAP_FIELD_MAX_BASINS groups of basins, i.e. up to 36 segments: a
+ * run with more basins (up to DYN_GAP_FIELD_MAX_RUN_BASINS; beyond, the rest joins the last) counts
+ * its saddles' prominences from the (n - MAX_BASINS)-th smallest, so the least prominent saddles join
+ * their basins continuously (docs/theory.md §8.1). A caller with room for DYN_GAP_FIELD_MAX_ZONES gets
+ * all 36 plus 12 of other runs. When the segments of all runs exceed max_zones, the lightest are left
+ * out (their weight x load is then lost, so the load is continuous only while every segment fits). */
 #define DYN_GAP_FIELD_MAX_BASINS 8
+#define DYN_GAP_FIELD_MAX_RUN_BASINS 64
 #define DYN_GAP_FIELD_MAX_ZONES 48
 /* Contact zones of one side; returns DYN_EINVAL (message) if y is outside the field. */
 int dyn_gap_field_zones(const dyn_gap_field *f, int side, double y_mm, double z_axle_mm, double roll_rad,
