@@ -7,9 +7,9 @@
  *     the elastic contact it models): the largest change between shifts 0.1 um apart must be about a
  *     tenth of the largest between shifts 1 um apart, which no jump satisfies; again with 2 mm waves,
  *     whose 5-7 basins give more zones than the 8 a wheel once had room for; and with 0.7 mm waves
-     only within 3-4 mm of the centre, pressed 0.08 mm in: one run of more basins (10 at y = 0.26 mm)
-     than the 8 groups it keeps apart, with local maxima appearing and vanishing inside it as it
-     shifts (the rule that joined the basins beyond the 8th to the last jumped there);
+ *     only within 3-4 mm of the centre, pressed 0.08 mm in: one run of more basins (10 at y = 0.26 mm)
+ *     than the 8 groups it keeps apart, with local maxima appearing and vanishing inside it as it
+ *     shifts (the rule that joined the basins beyond the 8th to the last jumped there);
  *  3. a straight flange wall at 86 and 89.5 deg (a worn flange face) pushed laterally against a rail's gauge
  *     corner (R 8 mm) above a vertical gauge face, the tread clear: a plane against a circle, so the
  *     normal approach is the lateral push beyond touching x sin a, at every shift (the zone must
@@ -328,9 +328,10 @@ int main(void)
     /* shorter waves: 5-7 basins, more segments (zones) than the 8 a wheel once had room for */
     test_continuous_load(2.0, 0.05, 9);
     /* 0.7 mm waves within 3-4 mm of the centre, pressed 0.08 mm in: 10 or more basins in one run,
-     * more than the DYN_GAP_FIELD_MAX_BASINS groups it keeps apart, with local maxima appearing and vanishing
-     * in its interior (at the tapers) as it shifts, and its edges (no overlap within 5.4 mm of the
-     * centre) clear of the ripple */
+     * more than the DYN_GAP_FIELD_MAX_BASINS groups it keeps apart, with local maxima appearing and
+     * vanishing in its interior (at the tapers) as it shifts; the run reaches at least 5.4 mm from
+     * the centre on either side (0.05 mm overlap at the sweep's ends), so its edges are clear of
+     * the ripple and no shallow run joins it */
     ripple_window_mm = 3.0;
     test_continuous_load(0.7, 0.08, 9);
     ripple_window_mm = 0;
