@@ -115,18 +115,22 @@ done:
     dyn_profile_free(w), dyn_profile_free(r);
 }
 
-/* largest relative change of the zones' load between shifts h apart, y in [-0.6, 0.6] mm */
-static double worst_change(const dyn_gap_field *f, double z, double h, double *at, int *most_zones, int *split)
+/* Largest relative change of the right wheel's zone load between poses h apart along a sweep:
+ * lateral shift y0 + ay t, axle height z0 + az t, t from t0 to t1 (at: the t of the largest change;
+ * most_zones, split: the most zones seen, whether any had weight < 1). */
+static double worst_change(const dyn_gap_field *f, double y0, double z0, double ay, double az, double t0, double t1,
+                           double h, double *at, int *most_zones, int *split)
 {
     double prev = NAN, worst = 0;
-    for (double y = -0.6; y <= 0.6; y += h) {
+    for (double t = t0; t <= t1; t += h) {
         dyn_gap_zone zones[DYN_GAP_FIELD_MAX_ZONES];
         int n = 0;
-        CHECK_OK(dyn_gap_field_zones(f, 1, y, z, 0.0, 0.0, KP_EPS, PROMINENCE_MM, zones, DYN_GAP_FIELD_MAX_ZONES, &n));
+        CHECK_OK(dyn_gap_field_zones(f, 1, y0 + ay * t, z0 + az * t, 0.0, 0.0, KP_EPS, PROMINENCE_MM, zones,
+                                     DYN_GAP_FIELD_MAX_ZONES, &n));
         if (n > *most_zones) *most_zones = n;
         for (int k = 0; k < n; k++) *split |= zones[k].weight < 1;
         double L = zone_load(zones, n);
-        if (!isnan(prev) && prev > 0 && fabs(L - prev) / prev > worst) worst = fabs(L - prev) / prev, *at = y;
+        if (!isnan(prev) && prev > 0 && fabs(L - prev) / prev > worst) worst = fabs(L - prev) / prev, *at = t;
         prev = L;
     }
     return worst;
@@ -145,8 +149,9 @@ static void test_continuous_load(double L_mm, double approach_mm, int min_zones)
     double z = touching_height(g, 0.0) + approach_mm;
     double at1 = NAN, at2 = NAN;
     int most_zones = 0, split = 0;
-    double w1 = worst_change(f, z, 1e-3, &at1, &most_zones, &split);
-    double w2 = worst_change(f, z, 1e-4, &at2, &most_zones, &split);
+    /* shifts y in [-0.6, 0.6] mm */
+    double w1 = worst_change(f, 0.0, z, 1.0, 0.0, -0.6, 0.6, 1e-3, &at1, &most_zones, &split);
+    double w2 = worst_change(f, 0.0, z, 1.0, 0.0, -0.6, 0.6, 1e-4, &at2, &most_zones, &split);
     printf("rippled cone (%.1f mm waves): up to %d zones, partly weighted zones %s; largest load change over 1 um "
            "%.3f %% (y %.4f mm), over 0.1 um %.4f %% (y %.4f mm)\n",
            L_mm, most_zones, split ? "present" : "absent", 100 * w1, at1, 100 * w2, at2);
@@ -185,20 +190,9 @@ static void test_conformal_plateau(void)
     double z0 = touching_height(g, 0.0);
     /* approach 0.012 .. 0.03 mm: the cut reaches the flat at PLATEAU_MM / KP_EPS = 0.018 mm */
     double worst[2] = {0, 0}, at[2] = {NAN, NAN}, hs[2] = {1e-5, 1e-6};
-    int most = 0;
-    for (int pass = 0; pass < 2; pass++) {
-        double prev = NAN;
-        for (double d = 0.012; d <= 0.03; d += hs[pass]) {
-            dyn_gap_zone zones[DYN_GAP_FIELD_MAX_ZONES];
-            int n = 0;
-            CHECK_OK(dyn_gap_field_zones(f, 1, 0.0, z0 + d, 0.0, 0.0, KP_EPS, PROMINENCE_MM, zones,
-                                         DYN_GAP_FIELD_MAX_ZONES, &n));
-            if (n > most) most = n;
-            double L = zone_load(zones, n);
-            if (!isnan(prev) && prev > 0 && fabs(L - prev) / prev > worst[pass]) worst[pass] = fabs(L - prev) / prev, at[pass] = d;
-            prev = L;
-        }
-    }
+    int most = 0, split = 0;
+    for (int pass = 0; pass < 2; pass++)
+        worst[pass] = worst_change(f, 0.0, z0, 0.0, 1.0, 0.012, 0.03, hs[pass], &at[pass], &most, &split);
     printf("conformal plateau (%.0f mm at %.3f mm): up to %d zones; largest load change over 10 nm of approach "
            "%.4f %% (at %.5f mm), over 1 nm %.5f %% (at %.5f mm)\n",
            PLATEAU_LEN_MM, PLATEAU_MM, most, 100 * worst[0], at[0], 100 * worst[1], at[1]);
