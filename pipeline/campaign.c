@@ -585,6 +585,9 @@ static void progress_line(const rw_campaign_opts *o, int step, double dist, doub
 int rw_campaign_run(const rw_mission *m, const rw_campaign_opts *o, rw_campaign_result *res)
 {
     double t0 = now_s();
+#ifdef _OPENMP
+    omp_set_num_threads(o->threads); /* also for the parallel parts outside the cases (step outputs) */
+#endif
     memset(res, 0, sizeof *res);
     const wear_law *law = wear_law_find(m->law == RW_LAW_USFD ? "usfd" : "archard");
     if (!law) return dyn_error_set(DYN_EINVAL, NULL, 0, "wear law not available");

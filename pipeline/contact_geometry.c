@@ -130,9 +130,41 @@ static int conicity_rows(FILE *f, const char *path, const char *label, const dyn
     return rc;
 }
 
+/* One set's rows of both files, in memory (its own streams, so that sets can be built in parallel). */
+typedef struct {
+    char *g, *c;
+    size_t gl, cl;
+    int rc;
+    char msg[1024];
+} set_rows;
+
+static void build_set(const rw_geometry_set *set, const dyn_track_geom *track, const char *geometry_path,
+                      const char *conicity_path, set_rows *out)
+{
+    FILE *g = open_memstream(&out->g, &out->gl), *c = open_memstream(&out->c, &out->cl);
+    dyn_contact_geom *geo = NULL;
+    dyn_contact_table *t = NULL;
+    int rc = (!g || !c) ? dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory") : 0;
+    if (rc == 0) rc = dyn_contact_geom_create(&geo, set->wheel[0], set->wheel[1], set->rail[0], set->rail[1], track);
+    if (rc == 0) rc = dyn_contact_table_build(&t, geo, -Y_MAX_MM, Y_MAX_MM, Y_STEP_MM, 0.0, 1.0, DYN_TABLE_ROLL_FREE);
+    if (rc == 0) rc = table_rows(g, geometry_path, set->label, t);
+    if (rc == 0) rc = conicity_rows(c, conicity_path, set->label, t, track->r0_mm);
+    dyn_contact_table_free(t);
+    dyn_contact_geom_free(geo);
+    if (g) fclose(g);
+    if (c) fclose(c);
+    out->rc = rc;
+    if (rc) snprintf(out->msg, sizeof out->msg, "%s", dyn_error_message()); /* the message is per thread */
+}
+
 int rw_contact_geometry_write(const char *geometry_path, const char *conicity_path, const rw_geometry_set *sets,
                               size_t n, const dyn_track_geom *track)
 {
+    set_rows *rows = calloc(n ? n : 1, sizeof *rows);
+    if (!rows) return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
+    /* a campaign writes the new and the worn wheelset after every step: on the threads it was given */
+#pragma omp parallel for schedule(dynamic, 1) if (n > 1)
+    for (size_t k = 0; k < n; k++) build_set(&sets[k], track, geometry_path, conicity_path, &rows[k]);
     char *gb = NULL, *cb = NULL;
     size_t gl = 0, cl = 0;
     FILE *g = open_memstream(&gb, &gl), *c = open_memstream(&cb, &cl);
@@ -143,17 +175,12 @@ int rw_contact_geometry_write(const char *geometry_path, const char *conicity_pa
         fprintf(c, "# equivalent conicity, EN 15302 integration method, rigid wheelset free to roll\n"
                    "set,amplitude_mm,tan_gamma_e,y0_mm,wavelength_m\n");
     }
-    for (size_t k = 0; rc == 0 && k < n; k++) {
-        dyn_contact_geom *geo = NULL;
-        dyn_contact_table *t = NULL;
-        rc = dyn_contact_geom_create(&geo, sets[k].wheel[0], sets[k].wheel[1], sets[k].rail[0], sets[k].rail[1], track);
-        if (rc == 0)
-            rc = dyn_contact_table_build(&t, geo, -Y_MAX_MM, Y_MAX_MM, Y_STEP_MM, 0.0, 1.0, DYN_TABLE_ROLL_FREE);
-        if (rc == 0) rc = table_rows(g, geometry_path, sets[k].label, t);
-        if (rc == 0) rc = conicity_rows(c, conicity_path, sets[k].label, t, track->r0_mm);
-        dyn_contact_table_free(t);
-        dyn_contact_geom_free(geo);
+    for (size_t k = 0; k < n; k++) {
+        if (rc == 0 && rows[k].rc) rc = dyn_error_set(rows[k].rc, NULL, 0, "%s", rows[k].msg);
+        if (rc == 0) fwrite(rows[k].g, 1, rows[k].gl, g), fwrite(rows[k].c, 1, rows[k].cl, c);
+        free(rows[k].g), free(rows[k].c);
     }
+    free(rows);
     if (g) fclose(g);
     if (c) fclose(c);
     if (rc == 0) rc = rw_atomic_write(geometry_path, gb, gl);

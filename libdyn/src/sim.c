@@ -250,6 +250,7 @@ static const sim_table *find_table(const dyn_sim *S, const sim_ws *w, int rail, 
     return NULL;
 }
 
+/* Records a table a wheelset needs (its key only; acquire_tables builds or fetches them all). */
 static int add_table(dyn_sim *S, const dyn_profile *wl, const dyn_profile *wr, int rail, double lv)
 {
     for (int k = 0; k < S->ntab; k++) {
@@ -257,18 +258,30 @@ static int add_table(dyn_sim *S, const dyn_profile *wl, const dyn_profile *wr, i
         if (t->wheel[0] == wl && t->wheel[1] == wr && t->rail == rail && t->incl == lv) return 0;
     }
     if (S->ntab >= MAX_TABLES) return dyn_error_set(DYN_EINPUT, NULL, 0, "sim: more than %d contact tables needed", MAX_TABLES);
+    sim_table *t = &S->tab[S->ntab++];
+    memset(t, 0, sizeof *t);
+    t->wheel[0] = wl, t->wheel[1] = wr, t->rail = rail, t->incl = lv;
+    return 0;
+}
+
+/* Builds the recorded tables, or takes them from the cache all at once (so that runs starting
+ * together build different tables at the same time). */
+static int acquire_tables(dyn_sim *S)
+{
     dyn_track_geom g = DYN_TRACK_GEOM_INIT;
     g.gauge_mm = S->gauge_table;
     g.b2b_mm = S->veh.b2b_mm;
     g.flange_back_y_mm = S->veh.flange_back_y_mm;
     g.r0_mm = S->veh.r0_mm;
-    int rc = S->opt.table_cache
-                 ? sim_table_cache_get(S->opt.table_cache, &S->tab[S->ntab], wl, wr, S->td->rail_profiles[rail], rail, lv,
-                                       &g, S->table_y_max_mm, S->opt.table_step_mm, S->opt.table_gap_max_mm)
-                 : sim_table_build(&S->tab[S->ntab], wl, wr, S->td->rail_profiles[rail], rail, lv, &g,
-                                   S->table_y_max_mm, S->opt.table_step_mm, S->opt.table_gap_max_mm);
-    if (rc) return rc;
-    S->ntab++;
+    if (S->opt.table_cache)
+        return sim_table_cache_get_all(S->opt.table_cache, S->tab, S->ntab, S->td->rail_profiles, &g,
+                                       S->table_y_max_mm, S->opt.table_step_mm, S->opt.table_gap_max_mm);
+    for (int k = 0; k < S->ntab; k++) {
+        sim_table *t = &S->tab[k];
+        int rc = sim_table_build(t, t->wheel[0], t->wheel[1], S->td->rail_profiles[t->rail], t->rail, t->incl, &g,
+                                 S->table_y_max_mm, S->opt.table_step_mm, S->opt.table_gap_max_mm);
+        if (rc) return rc;
+    }
     return 0;
 }
 
@@ -1053,6 +1066,10 @@ int dyn_sim_create(dyn_sim **out, const dyn_vehicle *veh, const dyn_track *track
             if (used[r])
                 for (int j = 0; j < S->nlevels; j++)
                     if ((rc = add_table(S, W->wheel[0], W->wheel[1], (int)r, S->levels[j]))) goto fail;
+    }
+    if ((rc = acquire_tables(S))) goto fail;
+    for (int i = 0; i < DYN_VEH_NWS; i++) {
+        sim_ws *W = &S->ws[i];
         W->type = veh->ws_type[i];
         W->nspin = W->type == DYN_WS_CONVENTIONAL ? 1 : 2;
         W->Ispin = (veh->wheelset_spin_inertia > 0 ? veh->wheelset_spin_inertia : veh->wheelset.Iyy) * 1000.0;

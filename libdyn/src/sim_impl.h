@@ -64,10 +64,10 @@ void sim_lookup_free(sim_lookup *L);
 void sim_hertz_shape(const sim_lookup *L, double q, double *m, double *n, double *r);
 void sim_kalker(const sim_lookup *L, double a_over_b, double *c11, double *c22, double *c23);
 
-/* sim_table_build through a cache (sim_table_cache.c): *t refers to the cache's table (shared). */
-int sim_table_cache_get(dyn_table_cache *c, sim_table *t, const dyn_profile *wl, const dyn_profile *wr,
-                        const dyn_profile *rail_upright, int rail_index, double incl, const dyn_track_geom *geom,
-                        double ymax, double step, double gapmax);
+/* sim_table_build through a cache (sim_table_cache.c) for the n tables t[] whose keys (wheel, rail
+ * index into rail_upright, incl) are set: each t[k] then refers to the cache's table (shared). */
+int sim_table_cache_get_all(dyn_table_cache *c, sim_table *t, int n, const dyn_profile *const *rail_upright,
+                            const dyn_track_geom *geom, double ymax, double step, double gapmax);
 int sim_table_build(sim_table *t, const dyn_profile *wl, const dyn_profile *wr, const dyn_profile *rail_upright,
                     int rail_index, double incl, const dyn_track_geom *geom, double ymax, double step, double gapmax);
 void sim_table_free(sim_table *t);
