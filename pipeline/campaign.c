@@ -1,6 +1,7 @@
 /* The wear campaign loop (see campaign.h). */
 #include "campaign.h"
 
+#include "case_queue.h"
 #include "checkpoint.h"
 #include "contact_geometry.h"
 #include "dyn/error.h"
@@ -401,31 +402,36 @@ static int write_summary(const char *path, const rw_mission *m, const rw_campaig
     return rc;
 }
 
-/* Case results of one step. Threads take cases dynamically; every case writes only its own slot,
- * and the sums below run in case order, so the numbers do not depend on the layout. With MPI each
- * rank runs cases i = rank (mod size) and the slots are exchanged before summing. */
-static int run_step_cases(const rw_mission *m, const rw_campaign_opts *o, int step, const profiles_t *pr,
-                          const wear_law *law, case_result *res)
+/* Case results of one step. Threads and ranks take the cases from the queue (case_queue.h); every
+ * case writes only its own slot, and the sums run in case order, so the numbers do not depend on who
+ * ran what. With MPI the owner of each case then sends its slot to the other ranks. */
+static int run_step_cases(const rw_mission *m, const rw_campaign_opts *o, rw_case_queue *queue, int step,
+                          const profiles_t *pr, const wear_law *law, case_result *res)
 {
     int n = (int)m->n_cases;
+    int *owner = calloc((size_t)n + 1, sizeof *owner);
     dyn_table_cache *tables = NULL;
-    if (dyn_table_cache_create(&tables)) return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
-#pragma omp parallel for schedule(dynamic, 1) num_threads(o->threads)
-    for (int i = 0; i < n; i++) {
-        if (i % o->mpi_size != o->mpi_rank) {
-            memset(&res[i], 0, sizeof res[i]);
-            continue;
+    if (!owner || dyn_table_cache_create(&tables)) {
+        free(owner);
+        return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
+    }
+    int rc = rw_case_queue_begin(queue, n);
+    for (int i = 0; i < n; i++) memset(&res[i], 0, sizeof res[i]);
+    if (rc == 0) {
+#pragma omp parallel num_threads(o->threads)
+        for (int i; (i = rw_case_queue_next(queue)) >= 0;) {
+            double fault = o->fault_step == step && o->fault_case == i ? o->fault_s_m : NAN;
+            run_case(m, &m->cases[i], pr, law, tables, fault, &res[i]);
         }
-        double fault = o->fault_step == step && o->fault_case == i ? o->fault_s_m : NAN;
-        run_case(m, &m->cases[i], pr, law, tables, fault, &res[i]);
+        rc = rw_case_queue_end(queue, owner);
     }
     dyn_table_cache_free(tables);
 #ifdef RW_HAVE_MPI
-    if (o->mpi_size > 1) {
+    if (rc == 0 && o->mpi_size > 1) {
         for (int i = 0; i < n; i++) {
-            int owner = i % o->mpi_size, rcm = res[i].rc;
-            MPI_Bcast(&rcm, 1, MPI_INT, owner, MPI_COMM_WORLD);
-            MPI_Bcast(res[i].msg, (int)sizeof res[i].msg, MPI_CHAR, owner, MPI_COMM_WORLD);
+            int rcm = res[i].rc;
+            MPI_Bcast(&rcm, 1, MPI_INT, owner[i], MPI_COMM_WORLD);
+            MPI_Bcast(res[i].msg, (int)sizeof res[i].msg, MPI_CHAR, owner[i], MPI_COMM_WORLD);
             res[i].rc = rcm;
             if (rcm) continue;
             for (int k = 0; k < 2 * DYN_VEH_NWS + 2; k++) {
@@ -434,12 +440,17 @@ static int run_step_cases(const rw_mission *m, const rw_campaign_opts *o, int st
                                        : m->is_route ? NULL
                                                      : pr->rail[2 * (size_t)m->cases[i].cls + (size_t)(k - 2 * DYN_VEH_NWS)];
                 if (!p) continue;
-                if (!*d && wear_dist_create(d, p, DIST_DS_MM)) return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
-                MPI_Bcast(wear_dist_depth(*d), (int)wear_dist_size(*d), MPI_DOUBLE, owner, MPI_COMM_WORLD);
+                if (!*d && wear_dist_create(d, p, DIST_DS_MM)) {
+                    free(owner);
+                    return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
+                }
+                MPI_Bcast(wear_dist_depth(*d), (int)wear_dist_size(*d), MPI_DOUBLE, owner[i], MPI_COMM_WORLD);
             }
         }
     }
 #endif
+    free(owner);
+    if (rc) return rc;
     for (int i = 0; i < n; i++)
         if (res[i].rc) return dyn_error_set(res[i].rc, NULL, 0, "%s", res[i].msg);
     return 0;
@@ -494,15 +505,15 @@ static int write_wear_rates(const char *path, const rw_mission *m, const profile
 }
 
 /* One wear step: returns 0 and fills the new profiles, the step length and what limited it. */
-static int wear_step(const rw_mission *m, const rw_campaign_opts *o, int step, const profiles_t *pr,
-                     const wear_law *law, double remaining_km, profiles_t *next, double *step_km, const char **by,
-                     double depth[DYN_VEH_NWS][2], const char *rates_path)
+static int wear_step(const rw_mission *m, const rw_campaign_opts *o, rw_case_queue *queue, int step,
+                     const profiles_t *pr, const wear_law *law, double remaining_km, profiles_t *next,
+                     double *step_km, const char **by, double depth[DYN_VEH_NWS][2], const char *rates_path)
 {
     size_t n = m->n_cases;
     case_result *res = calloc(n, sizeof *res);
     wear_dist *wd[DYN_VEH_NWS][2] = {{NULL}}, *rd[RW_CKPT_MAX_RAILS] = {NULL};
     if (!res) return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
-    int rc = run_step_cases(m, o, step, pr, law, res);
+    int rc = run_step_cases(m, o, queue, step, pr, law, res);
     for (size_t i = 0; i < n; i++)
         if (res[i].retries && res[i].rc == 0)
             fprintf(stderr, "railwear campaign: step %d: case '%s' needed %d solver retr%s (more Newton iterations, "
@@ -650,6 +661,8 @@ int rw_campaign_run(const rw_mission *m, const rw_campaign_opts *o, rw_campaign_
         if (rc == 0 && !o->history_only) rc = write_contact_geometry(o->out_dir, 0, 0.0, &cur, m);
         if (rc == 0) rc = write_history(hist_path, header, &ck);
     }
+    rw_case_queue *queue = NULL;
+    if (rc == 0) rc = rw_case_queue_create(&queue, o->mpi_rank, o->mpi_size);
     while (rc == 0 && ck.distance_km < total_km * (1 - 1e-12) && ck.step < m->max_steps &&
            !(m->stop_at_limit && ck.interval_found)) {
         profiles_t next = {0};
@@ -657,7 +670,7 @@ int rw_campaign_run(const rw_mission *m, const rw_campaign_opts *o, rw_campaign_
         const char *by = "";
         char rates_path[4400];
         snprintf(rates_path, sizeof rates_path, "%s/step%04d_wear_rates.csv.gz", prof_dir, ck.step + 1);
-        rc = wear_step(m, o, ck.step + 1, &cur, law, total_km - ck.distance_km, &next, &step_km, &by, depth,
+        rc = wear_step(m, o, queue, ck.step + 1, &cur, law, total_km - ck.distance_km, &next, &step_km, &by, depth,
                        o->mpi_rank == 0 && !o->history_only ? rates_path : NULL);
         wear_wheel_params wnow[DYN_VEH_NWS][2];
         if (rc == 0) rc = measure_wheels(&next, wnow);
@@ -709,6 +722,7 @@ int rw_campaign_run(const rw_mission *m, const rw_campaign_opts *o, rw_campaign_
         }
         progress_line(o, ck.step, ck.distance_km, total_km, t0, wprev);
     }
+    rw_case_queue_free(queue);
     if (o->progress && o->mpi_rank == 0) fputc('\n', stderr);
     double wall = now_s() - t0;
     if (rc == 0 && o->mpi_rank == 0) {

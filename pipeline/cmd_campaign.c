@@ -22,7 +22,7 @@ static const char usage[] =
     "reprofiling limit. Writes DIR/history.csv, DIR/summary.json, DIR/profiles/, DIR/checkpoint.txt\n"
     "(after every step). --resume continues a stopped run from its last checkpoint. --threads runs\n"
     "the cases of a step in parallel (results do not depend on it). In an MPI build, start with\n"
-    "mpirun -np N railwear campaign ...; the cases are spread over the ranks.\n";
+    "mpirun -np N railwear campaign ...; each case goes to whichever rank asks next.\n";
 
 int rw_campaign_main(const char *cmd, const char *mission_path, const char *out, int resume, int threads,
                      double distance, int json);
@@ -36,9 +36,18 @@ int rw_campaign_main(const char *cmd, const char *mission_path, const char *out,
 #ifdef RW_HAVE_MPI
     int inited = 0;
     MPI_Initialized(&inited);
-    if (!inited) MPI_Init(NULL, NULL);
+    int level = MPI_THREAD_SINGLE;
+    /* the threads of a rank draw cases through MPI one at a time (case_queue.c) */
+    if (!inited) MPI_Init_thread(NULL, NULL, MPI_THREAD_SERIALIZED, &level);
+    else MPI_Query_thread(&level);
     MPI_Comm_rank(MPI_COMM_WORLD, &o.mpi_rank);
     MPI_Comm_size(MPI_COMM_WORLD, &o.mpi_size);
+    if (o.mpi_size > 1 && o.threads > 1 && level < MPI_THREAD_SERIALIZED) {
+        if (o.mpi_rank == 0)
+            fprintf(stderr, "railwear %s: this MPI library does not allow threads to call it (MPI_THREAD_SERIALIZED); "
+                    "running one thread per rank\n", cmd);
+        o.threads = 1;
+    }
 #endif
     rw_mission *m = NULL;
     int rc = rw_mission_load(&m, mission_path);
