@@ -5,7 +5,6 @@
 
 #include <stdint.h>
 #include <stdlib.h>
-#include <string.h>
 
 #ifdef RW_HAVE_MPI
 #include <mpi.h>
@@ -18,7 +17,6 @@ struct rw_case_queue {
     int64_t next;      /* without MPI: the next ticket */
     int64_t fetched;   /* with MPI: tickets this rank drew in the step (one past the end per thread) */
     unsigned char *mine; /* [n]: this rank ran the case */
-    int *owner_local;  /* [n] scratch of rw_case_queue_end */
 #ifdef RW_HAVE_MPI
     MPI_Win win;       /* one int64_t counter on rank 0 */
     int64_t *counter;
@@ -50,10 +48,8 @@ int rw_case_queue_create(rw_case_queue **q, int mpi_rank, int mpi_size)
 int rw_case_queue_begin(rw_case_queue *q, int n_cases)
 {
     free(q->mine);
-    free(q->owner_local);
     q->mine = calloc((size_t)n_cases + 1, 1);
-    q->owner_local = calloc((size_t)n_cases + 1, sizeof *q->owner_local);
-    if (!q->mine || !q->owner_local) return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
+    if (!q->mine) return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
     q->n = n_cases;
     q->fetched = 0;
     if (q->size == 1) q->base = q->next = 0;
@@ -90,8 +86,7 @@ int rw_case_queue_end(rw_case_queue *q, int *owner)
     for (int i = 0; i < q->n; i++) owner[i] = q->size == 1 ? 0 : q->mine[i] ? q->rank : -1;
 #ifdef RW_HAVE_MPI
     if (q->size > 1) {
-        memcpy(q->owner_local, owner, (size_t)q->n * sizeof *owner);
-        MPI_Allreduce(q->owner_local, owner, q->n, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+        MPI_Allreduce(MPI_IN_PLACE, owner, q->n, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
         /* every rank has stopped drawing for this step (the reduction is collective), so the tickets
          * drawn in all are exactly the step's: the next step starts after them */
         int64_t total = 0;
@@ -114,6 +109,5 @@ void rw_case_queue_free(rw_case_queue *q)
     }
 #endif
     free(q->mine);
-    free(q->owner_local);
     free(q);
 }
