@@ -3,6 +3,7 @@
 #include "dyn/profile.h"
 #include "testing.h"
 
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -121,9 +122,38 @@ static void test_validation(void)
     CHECK(dyn_profile_create(&p, DYN_PROFILE_RAIL, y6, z6, 4, "dup.csv") == DYN_EINPUT);
 }
 
+/* dyn_profile_eval_near must give dyn_profile_eval's result to the bit whatever the hint (the
+ * contact searches rely on it: their results do not change), at knots, ends and outside [0, L]. */
+static void test_eval_near(void)
+{
+    dyn_profile *p = crown_arc(80.0, 0.5, 57);
+    CHECK(p != NULL);
+    if (!p) return;
+    const double *s = dyn_profile_s(p), L = dyn_profile_length(p);
+    size_t n = dyn_profile_size(p), bad = 0, tried = 0;
+    double probes[400];
+    int np = 0;
+    for (size_t i = 0; i < n; i++) probes[np++] = s[i];                     /* knots */
+    for (size_t i = 0; i + 1 < n; i++) probes[np++] = 0.5 * (s[i] + s[i + 1]); /* mid-intervals */
+    probes[np++] = -1.0, probes[np++] = L + 1.0, probes[np++] = nextafter(L, 0);
+    const size_t hints[] = {0, 1, 2, n / 2, n - 3, n - 2, n - 1, n, SIZE_MAX};
+    for (int k = 0; k < np; k++)
+        for (size_t h = 0; h < sizeof hints / sizeof hints[0]; h++) {
+            dyn_profile_point a, b;
+            size_t hint = hints[h];
+            CHECK_OK(dyn_profile_eval(p, probes[k], &a));
+            CHECK_OK(dyn_profile_eval_near(p, probes[k], &hint, &b));
+            tried++;
+            if (memcmp(&a, &b, sizeof a) != 0 || hint != dyn_profile_interval(p, probes[k])) bad++;
+        }
+    CHECK_MSG(bad == 0, "%zu of %zu evaluations differ from dyn_profile_eval", bad, tried);
+    dyn_profile_free(p);
+}
+
 int main(void)
 {
     test_circle_geometry();
+    test_eval_near();
     test_validation();
     TEST_MAIN_END();
 }

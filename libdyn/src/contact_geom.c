@@ -6,6 +6,7 @@
 #include "dyn/error.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -18,6 +19,7 @@
 typedef struct {
     size_t n;
     double *S, *F, *dF, *s;
+    size_t *iv; /* the spline interval of each sample (a hint for dyn_profile_eval_near) */
 } wheel_samples;
 
 /* One side of a rail's surface on a uniform grid in rail-profile coordinates: for each grid line of
@@ -27,6 +29,7 @@ typedef struct {
     double c0, step;
     size_t n;
     double *v, *s;
+    size_t *iv; /* the spline interval at each grid line's s (a hint for dyn_profile_eval_near) */
 } rail_table;
 
 struct dyn_contact_geom {
@@ -37,8 +40,15 @@ struct dyn_contact_geom {
     rail_table ft[2]; /* gauge side, y(z) */
 };
 
-static void wheel_samples_free(wheel_samples *w) { free(w->S), free(w->F), free(w->dF), free(w->s); }
-static void rail_table_free(rail_table *r) { free(r->v), free(r->s); }
+static void wheel_samples_free(wheel_samples *w) { free(w->S), free(w->F), free(w->dF), free(w->s), free(w->iv); }
+static void rail_table_free(rail_table *r) { free(r->v), free(r->s), free(r->iv); }
+
+/* Spline intervals of the last wheel and rail evaluations of a contact search, where the next ones
+ * are looked for first (results are the same to the bit; SIZE_MAX: none yet). */
+typedef struct {
+    size_t wheel, rail;
+} spline_hints;
+#define NO_HINTS ((spline_hints){SIZE_MAX, SIZE_MAX})
 
 static int sample_wheel(const dyn_profile *p, wheel_samples *w)
 {
@@ -48,7 +58,8 @@ static int sample_wheel(const dyn_profile *p, wheel_samples *w)
     w->F = malloc(n * sizeof(double));
     w->dF = malloc(n * sizeof(double));
     w->s = malloc(n * sizeof(double));
-    if (!w->S || !w->F || !w->dF || !w->s) return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
+    w->iv = malloc(n * sizeof(size_t));
+    if (!w->S || !w->F || !w->dF || !w->s || !w->iv) return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
     size_t m = 0;
     for (size_t i = 0; i < n; i++) {
         dyn_profile_point pt;
@@ -58,6 +69,7 @@ static int sample_wheel(const dyn_profile *p, wheel_samples *w)
          * inclined 60E1, and without those samples the contact on such a wall came and went */
         if (pt.ty <= 0 || pt.tz > MAX_WHEEL_SLOPE * pt.ty) continue;
         w->S[m] = pt.y, w->F[m] = pt.z, w->dF[m] = pt.tz / pt.ty, w->s[m] = pt.s;
+        w->iv[m] = dyn_profile_interval(p, pt.s);
         m++;
     }
     w->n = m;
@@ -78,7 +90,8 @@ static int build_rail_table(const dyn_profile *p, int by_z, rail_table *r)
     r->n = (size_t)ceil((cmax - cmin) / r->step) + 1;
     r->v = malloc(r->n * sizeof(double));
     r->s = malloc(r->n * sizeof(double));
-    if (!r->v || !r->s) return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
+    r->iv = malloc(r->n * sizeof(size_t));
+    if (!r->v || !r->s || !r->iv) return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
     for (size_t k = 0; k < r->n; k++) r->v[k] = HUGE_VAL, r->s[k] = -1;
     /* walk the spline finely; for each grid line crossed keep the smallest other coordinate */
     double L = dyn_profile_length(p);
@@ -98,6 +111,7 @@ static int build_rail_table(const dyn_profile *p, int by_z, rail_table *r)
         }
         a = b;
     }
+    for (size_t k = 0; k < r->n; k++) r->iv[k] = r->s[k] >= 0 ? dyn_profile_interval(p, r->s[k]) : SIZE_MAX;
     return 0;
 }
 
@@ -119,21 +133,23 @@ static double rail_table_at(const rail_table *r, double c, double *s)
  * final refinement where the table's linear interpolation would shift a flat minimum; s_out (if
  * given) gets the arc length there (the table's when the Newton did not converge), rp_out the
  * profile point when it converged. */
-static double rail_z_exact(const dyn_profile *p, const rail_table *r, double y, double *s_out, dyn_profile_point *rp_out)
+static double rail_z_exact(const dyn_profile *p, const rail_table *r, double y, double *s_out, dyn_profile_point *rp_out,
+                           size_t *hint)
 {
     double s;
     double z = rail_table_at(r, y, &s);
     if (z == HUGE_VAL) return z;
+    if (*hint == SIZE_MAX) *hint = r->iv[(size_t)((y - r->c0) / r->step)]; /* (in the table: checked above) */
     double s_table = s;
     dyn_profile_point pt;
     for (int it = 0; it < 4; it++) {
-        dyn_profile_eval(p, s, &pt);
+        dyn_profile_eval_near(p, s, hint, &pt);
         if (fabs(pt.ty) < 1e-6) break;
         double ds = (y - pt.y) / pt.ty;
         s += ds;
         if (fabs(ds) < 1e-10) break;
     }
-    dyn_profile_eval(p, s, &pt);
+    dyn_profile_eval_near(p, s, hint, &pt);
     if (fabs(pt.y - y) > 1e-6) { /* not converged (steep face): keep the table's values */
         if (s_out) *s_out = s_table;
         return z;
@@ -279,37 +295,39 @@ static void locus_point(const dyn_contact_geom *g, const ws_frame *f, int side, 
 /* Vertical gap at one wheel point: rail surface below minus wheel point. In the rolled rail frame
  * "vertical" is taken along the rail's own z, which is exact for zero rail roll. */
 static double point_gap(const dyn_contact_geom *g, const rail_map *m, int side, const double P[3],
-                        double *yr, double *zr, double *sr, dyn_profile_point *rp, int exact)
+                        double *yr, double *zr, double *sr, dyn_profile_point *rp, size_t *exact_hint)
 {
     double y_r, z_w;
     track_to_rail(m, P[1], P[2], &y_r, &z_w);
-    double zr_top = exact ? rail_z_exact(g->rail[side], &g->rt[side], y_r, sr, rp) : rail_table_at(&g->rt[side], y_r, sr);
+    double zr_top = exact_hint ? rail_z_exact(g->rail[side], &g->rt[side], y_r, sr, rp, exact_hint)
+                               : rail_table_at(&g->rt[side], y_r, sr);
     if (yr) *yr = y_r;
     if (zr) *zr = zr_top;
     return zr_top == HUGE_VAL ? HUGE_VAL : zr_top - z_w;
 }
 
 static double gap_at_s(const dyn_contact_geom *g, const ws_frame *f, const rail_map *m, int side, double s,
-                       double P[3], double *yr, double *zr, double *sr, dyn_profile_point *wp, dyn_profile_point *rp)
+                       spline_hints *h, double P[3], double *yr, double *zr, double *sr, dyn_profile_point *wp,
+                       dyn_profile_point *rp)
 {
     dyn_profile_point pt;
-    dyn_profile_eval(g->wheel[side], s, &pt);
+    dyn_profile_eval_near(g->wheel[side], s, &h->wheel, &pt);
     double dF = pt.ty > 1e-9 ? pt.tz / pt.ty : copysign(1e9, pt.tz);
     locus_point(g, f, side, pt.y, pt.z, dF, P);
     if (wp) *wp = pt;
-    return point_gap(g, m, side, P, yr, zr, sr, rp, 1);
+    return point_gap(g, m, side, P, yr, zr, sr, rp, &h->rail);
 }
 
 /* Brent's minimisation (parabolic steps with golden-section fallback) of the gap on the wheel arc
  * length interval [a, b]; the gap is smooth there, so a few evaluations reach 1e-7 mm in s. */
 static double refine_min(const dyn_contact_geom *g, const ws_frame *f, const rail_map *m, int side,
-                         double a, double b)
+                         double a, double b, spline_hints *h)
 {
     const double cgold = 0.3819660112501051, tol = 1e-7;
     double P[3];
     if (!(b > a)) return a;
     double x = 0.5 * (a + b), w = x, v = x;
-    double fx = gap_at_s(g, f, m, side, x, P, NULL, NULL, NULL, NULL, NULL), fw = fx, fv = fx;
+    double fx = gap_at_s(g, f, m, side, x, h, P, NULL, NULL, NULL, NULL, NULL), fw = fx, fv = fx;
     double d = 0, e = 0;
     for (int it = 0; it < 60; it++) {
         double xm = 0.5 * (a + b);
@@ -334,7 +352,7 @@ static double refine_min(const dyn_contact_geom *g, const ws_frame *f, const rai
             d = cgold * e;
         }
         u = fabs(d) >= tol ? x + d : x + (d > 0 ? tol : -tol);
-        double fu = gap_at_s(g, f, m, side, u, P, NULL, NULL, NULL, NULL, NULL);
+        double fu = gap_at_s(g, f, m, side, u, h, P, NULL, NULL, NULL, NULL, NULL);
         if (fu <= fx) {
             if (u < x) b = x; else a = x;
             v = w, fv = fw, w = x, fw = fx, x = u, fx = fu;
@@ -375,7 +393,7 @@ static void scan_gaps(const dyn_contact_geom *g, const ws_frame *f, const rail_m
     double P[3];
     for (size_t i = 0; i < w->n; i++) {
         locus_point(g, f, side, w->S[i], w->F[i], w->dF[i], P);
-        gaps[i] = point_gap(g, m, side, P, NULL, NULL, NULL, NULL, 0);
+        gaps[i] = point_gap(g, m, side, P, NULL, NULL, NULL, NULL, NULL);
     }
 }
 
@@ -398,8 +416,9 @@ static int min_gap_arm(const dyn_contact_geom *g, const dyn_wheelset_pose *pose,
         return dyn_error_set(DYN_ENUMERIC, NULL, 0, "wheel %s is off its rail (y = %.3f mm)",
                              side ? "right" : "left", pose->y_mm);
     size_t i0 = ib > 0 ? ib - 1 : ib, i1 = ib + 1 < w->n ? ib + 1 : ib;
-    double s = refine_min(g, &f, &m, side, w->s[i0], w->s[i1]);
-    double gr = gap_at_s(g, &f, &m, side, s, P, NULL, NULL, NULL, NULL, NULL);
+    spline_hints hints = {w->iv[ib], SIZE_MAX};
+    double s = refine_min(g, &f, &m, side, w->s[i0], w->s[i1], &hints);
+    double gr = gap_at_s(g, &f, &m, side, s, &hints, P, NULL, NULL, NULL, NULL, NULL);
     *gap = fmin(best, gr);
     if (droll) {
         /* d(gap)/d(roll) at the fixed wheel point (envelope theorem): rolling by dphi moves the
@@ -419,17 +438,17 @@ int dyn_contact_min_gap(const dyn_contact_geom *g, const dyn_wheelset_pose *pose
 }
 
 static void fill_point(const dyn_contact_geom *g, const ws_frame *f, const rail_map *m, int side, double s,
-                       dyn_contact_point *cp)
+                       spline_hints *h, dyn_contact_point *cp)
 {
     double P[3], yr, zr, sr = -1;
     dyn_profile_point wp, rp;
     rp.s = NAN; /* set by the exact rail point; else evaluated at sr below */
-    cp->gap_mm = gap_at_s(g, f, m, side, s, P, &yr, &zr, &sr, &wp, &rp);
+    cp->gap_mm = gap_at_s(g, f, m, side, s, h, P, &yr, &zr, &sr, &wp, &rp);
     cp->x_track = P[0], cp->y_track = P[1], cp->z_track = P[2];
     cp->y_wheel = wp.y, cp->z_wheel = wp.z, cp->s_wheel = s;
     cp->y_rail = yr, cp->z_rail = zr, cp->s_rail = sr;
     cp->rolling_radius_mm = g->track.r0_mm + wp.z;
-    if (isnan(rp.s)) dyn_profile_eval(g->rail[side], sr, &rp);
+    if (isnan(rp.s)) dyn_profile_eval_near(g->rail[side], sr, &h->rail, &rp);
     /* slope of the rail in the track frame, including the rail roll */
     double ty = rp.ty * m->cr + rp.tz * m->sr, tz = -rp.ty * m->sr + rp.tz * m->cr;
     double dzdy_profile = tz / ty;
@@ -490,8 +509,9 @@ int dyn_contact_side_points(const dyn_contact_geom *g, const dyn_wheelset_pose *
     for (int k = 0; k < nk; k++) {
         size_t i = kept[k];
         size_t i0 = i > 0 ? i - 1 : i, i1 = i + 1 < w->n ? i + 1 : i;
-        double s = refine_min(g, &f, &m, side, w->s[i0], w->s[i1]);
-        fill_point(g, &f, &m, side, s, &out->pt[out->n++]);
+        spline_hints h = {w->iv[i], SIZE_MAX};
+        double s = refine_min(g, &f, &m, side, w->s[i0], w->s[i1], &h);
+        fill_point(g, &f, &m, side, s, &h, &out->pt[out->n++]);
     }
     free(gaps), free(cand);
     /* order field side -> flange (wheel y decreasing) */
@@ -584,8 +604,9 @@ void dyn_contact_refine_point(const dyn_contact_geom *g, const dyn_wheelset_pose
     ws_frame f;
     make_frame(pose, &f);
     rail_map m = make_rail_map(g, side);
-    double s = refine_min(g, &f, &m, side, s_lo, s_hi);
-    fill_point(g, &f, &m, side, s, out);
+    spline_hints h = NO_HINTS;
+    double s = refine_min(g, &f, &m, side, s_lo, s_hi, &h);
+    fill_point(g, &f, &m, side, s, &h, out);
 }
 
 /* ---- gap field (see dyn/contact.h) ---- */
@@ -760,6 +781,7 @@ typedef struct {
     int side;
     double eps;
     const double *gap, *s_w, *dF; /* the window's gaps and wheel samples' arc length, slope */
+    const size_t *iv_w;           /* and their spline intervals */
     size_t n;
     ws_frame fm;
     rail_map m;
@@ -830,7 +852,8 @@ static void emit_zone(const zone_ctx *c, size_t lo, size_t hi, double w, dyn_gap
     }
     double half_w = 0.5 * under / ZONE_RAMP_PARABOLA;
     dyn_gap_zone *z = &zones[(*n_zones)++];
-    fill_point(c->g, &c->fm, &c->m, c->side, sref, &z->geo);
+    spline_hints h = {c->iv_w[deep], SIZE_MAX};
+    fill_point(c->g, &c->fm, &c->m, c->side, sref, &h, &z->geo);
     /* normal approach; on a steep deepest sample the field held n / steep_cos: undo that, and give
      * the vertical overlap that the rail point's angle turns into n */
     double cd = cos(z->geo.contact_angle_rad), dn = depth * cd;
@@ -931,7 +954,8 @@ int dyn_gap_field_zones(const dyn_gap_field *f, int side, double y, double z_axl
         i = end;
     }
     /* runs of overlap, each split at its interior local maxima into basins */
-    zone_ctx zc = {.g = g, .side = side, .eps = eps, .gap = gap, .s_w = s_w, .dF = dF, .n = n, .m = make_rail_map(g, side)};
+    zone_ctx zc = {.g = g, .side = side, .eps = eps, .gap = gap, .s_w = s_w, .dF = dF, .iv_w = g->ws[side].iv + w0,
+                   .n = n, .m = make_rail_map(g, side)};
     dyn_wheelset_pose pose = {y, z_axle, roll, 0.0};
     make_frame(&pose, &zc.fm);
     zc.m.dz += rail_dz; /* the rail moved down by rail_dz */

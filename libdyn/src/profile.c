@@ -270,13 +270,24 @@ static size_t find_interval(const dyn_profile *p, double t)
     return lo;
 }
 
-int dyn_profile_eval(const dyn_profile *p, double t, dyn_profile_point *out)
+/* find_interval's answer, tried first at the guess and its two neighbours: the contact searches
+ * evaluate at arc lengths close to the previous one (a Newton or Brent iteration, a table row), and
+ * the binary search was more than half of each evaluation's time. */
+static size_t find_interval_near(const dyn_profile *p, double t, size_t guess)
 {
-    if (!p || !out) return dyn_error_set(DYN_EINVAL, NULL, 0, "dyn_profile_eval: NULL argument");
+    size_t last = p->n - 2; /* the last interval, also find_interval's answer at t = length */
+    for (size_t i = guess > 0 ? guess - 1 : 0, k = 0; k < 3 && i <= last; i++, k++)
+        if (p->s[i] <= t && (i == last || t < p->s[i + 1])) return i;
+    return find_interval(p, t);
+}
+
+static int eval_at(const dyn_profile *p, double t, size_t *hint, dyn_profile_point *out)
+{
     double L = p->s[p->n - 1];
     if (!(t >= 0)) t = 0;
     if (t > L) t = L;
-    size_t i = find_interval(p, t);
+    size_t i = hint && *hint < p->n - 1 ? find_interval_near(p, t, *hint) : find_interval(p, t);
+    if (hint) *hint = i;
     double h = p->s[i + 1] - p->s[i];
     double A = (p->s[i + 1] - t) / h, B = 1.0 - A;
     const double *v[2] = {p->y, p->z}, *m[2] = {p->my, p->mz};
@@ -296,6 +307,24 @@ int dyn_profile_eval(const dyn_profile *p, double t, dyn_profile_point *out)
     out->tz = d1[1] / sp;
     out->curvature = (d1[0] * d2[1] - d1[1] * d2[0]) / (sp * sp * sp);
     return 0;
+}
+
+int dyn_profile_eval(const dyn_profile *p, double t, dyn_profile_point *out)
+{
+    if (!p || !out) return dyn_error_set(DYN_EINVAL, NULL, 0, "dyn_profile_eval: NULL argument");
+    return eval_at(p, t, NULL, out);
+}
+
+int dyn_profile_eval_near(const dyn_profile *p, double t, size_t *hint, dyn_profile_point *out)
+{
+    if (!p || !out || !hint) return dyn_error_set(DYN_EINVAL, NULL, 0, "dyn_profile_eval_near: NULL argument");
+    return eval_at(p, t, hint, out);
+}
+
+size_t dyn_profile_interval(const dyn_profile *p, double t)
+{
+    double L = p->s[p->n - 1];
+    return find_interval(p, !(t >= 0) ? 0 : t > L ? L : t);
 }
 
 int dyn_profile_s_at_y(const dyn_profile *p, double y, double s_from, double s_to, double *s_out)

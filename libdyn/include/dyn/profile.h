@@ -56,6 +56,12 @@ void dyn_profile_set_source(dyn_profile *p, const char *source);
 
 /* Spline evaluation at arc length s (clamped to [0, length]). */
 int dyn_profile_eval(const dyn_profile *p, double s, dyn_profile_point *out);
+/* The same evaluation, bit for bit, with the spline interval looked for first at *hint (an index
+ * from dyn_profile_interval or an earlier call at a nearby s; any value is safe) and stored there:
+ * for a contact search's many evaluations at nearby arc lengths. */
+int dyn_profile_eval_near(const dyn_profile *p, double s, size_t *hint, dyn_profile_point *out);
+/* Index i of the spline interval [s_i, s_i+1] holding arc length s (clamped to [0, length]). */
+size_t dyn_profile_interval(const dyn_profile *p, double s);
 /* First arc length (in point order) where the profile crosses the vertical line at y, searching
  * s in [s_from, s_to]; DYN_ENOTFOUND if it does not cross there. */
 int dyn_profile_s_at_y(const dyn_profile *p, double y, double s_from, double s_to, double *s);
