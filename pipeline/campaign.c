@@ -41,12 +41,17 @@ typedef struct {
     dyn_profile *rail[RW_CKPT_MAX_RAILS];
 } profiles_t;
 
+enum { STAT_STEPS, STAT_RHS, STAT_JAC_RHS, STAT_SIM_S, STAT_WALL_S, CASE_NSTATS };
+
 /* Wear of one case on the current profiles (grids of the current profiles). */
 typedef struct {
     wear_dist *wheel[DYN_VEH_NWS][2];
     wear_dist *rail[2]; /* the case class's outer, inner */
     int rc;
     int retries; /* solver retries the case needed (0, 1, 2) */
+    /* what the dynamics cost (stepNNNN_cases.csv): the last attempt's solver steps, right-hand sides
+     * (CVODE's and the Jacobians'), simulated time; the wall time of all attempts */
+    double stats[CASE_NSTATS];
     char msg[1024];
 } case_result;
 
@@ -130,6 +135,7 @@ static void run_case(const rw_mission *m, const rw_case_spec *c, const profiles_
     so.record_patches = 1;
     so.record_samples = 1;
     so.table_cache = tables; /* the cases of a step share their contact tables */
+    double wall0 = now_s();
     if (rc == 0) rc = run_dynamics(&sim, &veh, &track, &so, fault_s_m);
     /* Flange contact on worn profiles makes the Newton iteration of a step diverge now and then
      * (CV_CONV_FAILURE; the mountain line at 1 750 km). Before giving up, the case is run again with
@@ -151,6 +157,12 @@ static void run_case(const rw_mission *m, const rw_case_spec *c, const profiles_
             rc = dyn_error_set(DYN_ENUMERIC, NULL, 0, "%s (also with 6 Newton iterations per step, Newton coefficient %g "
                                "and rtol %g)", first, DYN_NEWTON_COEF_STRICT, so.rtol);
     }
+    if (sim) {
+        const dyn_sim_summary *su = dyn_sim_get_summary(sim);
+        out->stats[STAT_STEPS] = (double)su->n_steps, out->stats[STAT_RHS] = (double)su->n_rhs;
+        out->stats[STAT_JAC_RHS] = (double)su->n_jac_rhs, out->stats[STAT_SIM_S] = su->sim_time_s;
+    }
+    out->stats[STAT_WALL_S] = now_s() - wall0;
     for (int k = 0; rc == 0 && k < DYN_VEH_NWS; k++)
         for (int s = 0; rc == 0 && s < 2; s++) rc = wear_dist_create(&out->wheel[k][s], pr->wheel[k][s], DIST_DS_MM);
     for (int s = 0; rc == 0 && s < 2 && !m->is_route; s++)
@@ -432,6 +444,8 @@ static int run_step_cases(const rw_mission *m, const rw_campaign_opts *o, rw_cas
             int rcm = res[i].rc;
             MPI_Bcast(&rcm, 1, MPI_INT, owner[i], MPI_COMM_WORLD);
             MPI_Bcast(res[i].msg, (int)sizeof res[i].msg, MPI_CHAR, owner[i], MPI_COMM_WORLD);
+            MPI_Bcast(&res[i].retries, 1, MPI_INT, owner[i], MPI_COMM_WORLD);
+            MPI_Bcast(res[i].stats, CASE_NSTATS, MPI_DOUBLE, owner[i], MPI_COMM_WORLD);
             res[i].rc = rcm;
             if (rcm) continue;
             for (int k = 0; k < 2 * DYN_VEH_NWS + 2; k++) {
@@ -504,10 +518,35 @@ static int write_wear_rates(const char *path, const rw_mission *m, const profile
     return rc ? rc : crc;
 }
 
+/* What each case of a step cost: profiles/stepNNNN_cases.csv (user-guide.md). The solver counts
+ * are deterministic; the wall time is the machine's and is the only column that varies between runs. */
+static int write_case_costs(const char *path, const rw_mission *m, const case_result *res)
+{
+    static const char *const cols[] = {"case", "weight", "solver_retries", "solver_steps", "rhs_evals",
+                                       "jacobian_rhs_evals", "simulated_s", "wall_s"};
+    enum { NCOL = sizeof cols / sizeof cols[0] };
+    size_t n = m->n_cases;
+    char **rows = calloc(n, sizeof *rows), header[256] = "";
+    int rc = rows ? 0 : dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
+    for (int c = 0; c < NCOL; c++) snprintf(header + strlen(header), sizeof header - strlen(header), "%s%s", c ? "," : "", cols[c]);
+    for (size_t i = 0; rc == 0 && i < n; i++) {
+        const double *st = res[i].stats;
+        char row[512];
+        snprintf(row, sizeof row, "%s,%.9g,%d,%.0f,%.0f,%.0f,%.6f,%.3f", m->cases[i].label, m->cases[i].weight,
+                 res[i].retries, st[STAT_STEPS], st[STAT_RHS], st[STAT_JAC_RHS], st[STAT_SIM_S], st[STAT_WALL_S]);
+        if (!(rows[i] = strdup(row))) rc = dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
+    }
+    if (rc == 0) rc = rw_csv_write_rows(path, header, (const char *const *)rows, n);
+    for (size_t i = 0; rows && i < n; i++) free(rows[i]);
+    free(rows);
+    return rc;
+}
+
 /* One wear step: returns 0 and fills the new profiles, the step length and what limited it. */
 static int wear_step(const rw_mission *m, const rw_campaign_opts *o, rw_case_queue *queue, int step,
                      const profiles_t *pr, const wear_law *law, double remaining_km, profiles_t *next,
-                     double *step_km, const char **by, double depth[DYN_VEH_NWS][2], const char *rates_path)
+                     double *step_km, const char **by, double depth[DYN_VEH_NWS][2], const char *rates_path,
+                     const char *costs_path)
 {
     size_t n = m->n_cases;
     case_result *res = calloc(n, sizeof *res);
@@ -515,7 +554,7 @@ static int wear_step(const rw_mission *m, const rw_campaign_opts *o, rw_case_que
     if (!res) return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
     int rc = run_step_cases(m, o, queue, step, pr, law, res);
     for (size_t i = 0; i < n; i++)
-        if (res[i].retries && res[i].rc == 0)
+        if (res[i].retries && res[i].rc == 0 && o->mpi_rank == 0) /* (every rank has the counts) */
             fprintf(stderr, "railwear campaign: step %d: case '%s' needed %d solver retr%s (more Newton iterations, "
                                     "strict Newton test%s)\n",
                     step, m->cases[i].label, res[i].retries, res[i].retries > 1 ? "ies" : "y",
@@ -570,6 +609,7 @@ static int wear_step(const rw_mission *m, const rw_campaign_opts *o, rw_case_que
         else rc = wear_profile_update(&next->rail[i], pr->rail[i], rd[i], *step_km, &uo, NULL);
     }
     if (rc == 0 && rates_path) rc = write_wear_rates(rates_path, m, pr, res);
+    if (rc == 0 && costs_path) rc = write_case_costs(costs_path, m, res);
     for (int k = 0; k < DYN_VEH_NWS; k++)
         for (int s = 0; s < 2; s++) wear_dist_free(wd[k][s]);
     for (size_t i = 0; i < pr->n_rails; i++) wear_dist_free(rd[i]);
@@ -668,10 +708,12 @@ int rw_campaign_run(const rw_mission *m, const rw_campaign_opts *o, rw_campaign_
         profiles_t next = {0};
         double step_km = 0, depth[DYN_VEH_NWS][2];
         const char *by = "";
-        char rates_path[4400];
+        char rates_path[4400], costs_path[4400];
         snprintf(rates_path, sizeof rates_path, "%s/step%04d_wear_rates.csv.gz", prof_dir, ck.step + 1);
+        snprintf(costs_path, sizeof costs_path, "%s/step%04d_cases.csv", prof_dir, ck.step + 1);
+        int writes = o->mpi_rank == 0 && !o->history_only;
         rc = wear_step(m, o, queue, ck.step + 1, &cur, law, total_km - ck.distance_km, &next, &step_km, &by, depth,
-                       o->mpi_rank == 0 && !o->history_only ? rates_path : NULL);
+                       writes ? rates_path : NULL, writes ? costs_path : NULL);
         wear_wheel_params wnow[DYN_VEH_NWS][2];
         if (rc == 0) rc = measure_wheels(&next, wnow);
         if (rc) {
@@ -758,7 +800,10 @@ int rw_campaign_run(const rw_mission *m, const rw_campaign_opts *o, rw_campaign_
             snprintf(p, sizeof p, "%s/step0000_%s_%s.prr", cmd, m->classes[i / 2].name, rail_side(m, i));
             remove(p);
         }
-        snprintf(cmd + strlen(cmd), sizeof cmd - strlen(cmd), "/step0001_wear_rates.csv.gz");
+        size_t dir_len = strlen(cmd);
+        snprintf(cmd + dir_len, sizeof cmd - dir_len, "/step0001_wear_rates.csv.gz");
+        remove(cmd);
+        snprintf(cmd + dir_len, sizeof cmd - dir_len, "/step0001_cases.csv");
         remove(cmd);
         snprintf(cmd, sizeof cmd, "%s/profiles", o->out_dir);
         remove(hist_path);

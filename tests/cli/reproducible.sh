@@ -5,7 +5,8 @@
 #    real_time_factor, table_build_s) are dropped.
 #  - railwear campaign twice on tests/data/missions/short.yaml (two curve classes, several wear steps),
 #    once with --threads 1 and once with --threads 2: history.csv, checkpoint.txt and every profile
-#    of every step identical; summary.json identical without wall_s and threads.
+#    of every step identical; summary.json identical without wall_s and threads, each step's
+#    cases.csv without its wall_s column.
 set -u
 : "${RAILWEAR:?path of the railwear binary}"
 : "${RW_SOURCE_DIR:?source tree}"
@@ -63,8 +64,27 @@ same "$tmp/camp1/history.csv" "$tmp/camp2/history.csv" "campaign history.csv (--
 same "$tmp/camp1/checkpoint.txt" "$tmp/camp2/checkpoint.txt" "campaign checkpoint.txt (--threads 1 vs 2)"
 n=0
 for p in "$tmp/camp1/profiles/"*; do
-    same "$p" "$tmp/camp2/profiles/$(basename "$p")" "campaign profiles/$(basename "$p")"
+    case "$p" in
+    *_cases.csv) # the solver costs of each case: all but the last column (wall_s, the machine's)
+        cut -d, -f1-7 "$p" >"$tmp/cases.1"
+        cut -d, -f1-7 "$tmp/camp2/profiles/$(basename "$p")" >"$tmp/cases.2"
+        same "$tmp/cases.1" "$tmp/cases.2" "campaign profiles/$(basename "$p") without wall_s" ;;
+    *) same "$p" "$tmp/camp2/profiles/$(basename "$p")" "campaign profiles/$(basename "$p")" ;;
+    esac
     n=$((n + 1))
+done
+# each step's cases.csv: one row per case, the weights summing to 1 (the mission's shares), at least
+# one right-hand side per solver step, a positive simulated time
+for c in "$tmp/camp1/profiles/"step*_cases.csv; do
+    python3 - "$c" <<'PY' && ok || ko "$(basename "$c"): bad contents"
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+assert len(rows) >= 2, rows
+assert abs(sum(float(r["weight"]) for r in rows) - 1) < 1e-6, rows
+for r in rows:
+    assert int(r["solver_steps"]) > 0 and int(r["rhs_evals"]) >= int(r["solver_steps"]), r
+    assert float(r["simulated_s"]) > 0 and float(r["wall_s"]) >= 0, r
+PY
 done
 [ "$n" -ge 20 ] && ok || ko "campaign: only $n profile files"
 [ "$(ls "$tmp/camp2/profiles" | wc -l)" -eq "$n" ] && ok || ko "campaign: different profile file sets"
