@@ -19,10 +19,14 @@
  *     whose gap, beside the basin, is flat over 6 mm at 0.01 mm above the basin's bottom. Pressed in,
  *     the virtual-penetration cut reaches the flat at once over its whole length; the zone's load must
  *     still be continuous in the approach (tested as in 2). With the zone's width taken as the
- *     length under the cut it jumped there (a worn flange: 25 kN within 10 nm of lateral shift). */
+ *     length under the cut it jumped there (a worn flange: 25 kN within 10 nm of lateral shift);
+ *  5. every zone has a rail point on the rail (finite, within the rail profile), also on a worn
+ *     flange wall whose zone's reference point lies beside the rail head's gauge face. */
 #include "dyn/contact.h"
 #include "dyn/error.h"
 #include "dyn/hertz.h"
+#include "dyn/profile_builtin.h"
+#include "dyn/profile_io.h"
 #include "test_profile_util.h"
 #include "testing.h"
 
@@ -249,6 +253,8 @@ static dyn_profile *cornered_rail(void)
     return p;
 }
 
+static int n_bad_rail_points; /* zones without a finite rail point (wall_approach) */
+
 /* Normal approach (weighted) of the right wheel's zones on its wall, and their count. */
 static double wall_approach(const dyn_gap_field *f, double y, double z, int *n_wall)
 {
@@ -257,6 +263,13 @@ static double wall_approach(const dyn_gap_field *f, double y, double z, int *n_w
     CHECK_OK(dyn_gap_field_zones(f, 1, y, z, 0.0, 0.0, KP_EPS, PROMINENCE_MM, zones, DYN_GAP_FIELD_MAX_ZONES, &n));
     double dn = 0;
     *n_wall = 0;
+    for (int k = 0; k < n; k++) {
+        /* every zone has a rail point on the rail, also one whose reference point lies beside the
+         * gauge face (the vertical line from it misses the head) */
+        const dyn_contact_point *c = &zones[k].geo;
+        if (!(isfinite(c->y_rail) && isfinite(c->z_rail) && c->s_rail >= 0 && isfinite(c->contact_angle_rad)))
+            n_bad_rail_points++;
+    }
     for (int k = 0; k < n; k++)
         if (zones[k].geo.y_wheel < WALL_S + 0.5) {
             (*n_wall)++;
@@ -309,7 +322,51 @@ static void test_flange_wall(double deg)
            wall_deg, push_max, 100 * worst, at, h, jump, jat, h * sin(a));
     CHECK_MSG(worst < 0.05, "normal approach off by %.1f %% at push %.4f mm", 100 * worst, at);
     CHECK_MSG(jump < 5 * h * sin(a), "normal approach jumps by %.3g mm at push %.4f mm", jump, jat);
+    CHECK_MSG(n_bad_rail_points == 0, "%d zones without a finite rail point", n_bad_rail_points);
+    n_bad_rail_points = 0;
 done:
+    dyn_gap_field_free(f);
+    dyn_contact_geom_free(g);
+    dyn_profile_free(w), dyn_profile_free(r);
+}
+
+/* A zone on a worn flange wall whose reference point lies beside the rail head's gauge face (the
+ * vertical line from it misses the head) must still get a rail point on the rail: the demo's ws3
+ * left wheel after 4 467 km (tests/data/worn) on 60E1 1:20 at 8.66 mm of shift toward its flange,
+ * pressed 0.15-0.19 mm below the rigid pose. Before the fix such zones had z_rail = inf, s_rail = -1
+ * and the slope of the rail profile's first point (`railwear sim` then refused to write
+ * contacts.csv.gz; docs/performance.md, "Where a worn step's time goes"). */
+static void test_wall_zone_rail_point(void)
+{
+    dyn_profile *w = NULL, *r = NULL;
+    dyn_contact_geom *g = NULL;
+    dyn_gap_field *f = NULL;
+    CHECK_OK(dyn_profile_read(&w, RW_SOURCE_DIR "/tests/data/worn/demo-4467km-ws3-left.prw.gz", DYN_PROFILE_WHEEL));
+    CHECK_OK(dyn_profile_builtin(&r, "60e1", 0.1, atan(1.0 / 20.0)));
+    dyn_track_geom tg = DYN_TRACK_GEOM_INIT;
+    if (w && r) CHECK_OK(dyn_contact_geom_create(&g, w, w, r, r, &tg));
+    if (g) CHECK_OK(dyn_gap_field_create(&f, g, 14.0, 0.02));
+    dyn_wheelset_pose pose;
+    dyn_contact_side sides[2];
+    const double y = -8.66;
+    int n_zones = 0, n_bad = 0;
+    if (f) CHECK_OK(dyn_contact_rigid(g, y, 0.0, 3.0, &pose, sides));
+    double L = r ? dyn_profile_length(r) : 0;
+    for (double dz = 0.15; f && dz <= 0.19 + 1e-9; dz += 0.01) {
+        dyn_gap_zone zn[DYN_GAP_FIELD_MAX_ZONES];
+        int n = 0;
+        CHECK_OK(dyn_gap_field_zones(f, 0, y, pose.z_axle_mm + dz, pose.roll_rad, 0.0, KP_EPS, PROMINENCE_MM, zn,
+                                     DYN_GAP_FIELD_MAX_ZONES, &n));
+        for (int k = 0; k < n; k++, n_zones++) {
+            const dyn_contact_point *c = &zn[k].geo;
+            if (!(isfinite(c->y_rail) && isfinite(c->z_rail) && c->s_rail >= 0 && c->s_rail <= L &&
+                  isfinite(c->contact_angle_rad) && isfinite(c->B)))
+                n_bad++;
+        }
+    }
+    printf("worn flange wall beside the gauge face: %d zones, %d without a rail point\n", n_zones, n_bad);
+    CHECK(n_zones > 0);
+    CHECK_MSG(n_bad == 0, "%d of %d zones without a finite rail point on the rail", n_bad, n_zones);
     dyn_gap_field_free(f);
     dyn_contact_geom_free(g);
     dyn_profile_free(w), dyn_profile_free(r);
@@ -333,5 +390,6 @@ int main(void)
     /* beyond the 85 deg cap of the equivalent vertical gap, nearly vertical */
     test_flange_wall(89.5);
     test_conformal_plateau();
+    test_wall_zone_rail_point();
     TEST_MAIN_END();
 }
