@@ -333,9 +333,9 @@ done:
 /* A zone on a worn flange wall whose reference point lies beside the rail head's gauge face (the
  * vertical line from it misses the head) must still get a rail point on the rail: the demo's ws3
  * left wheel after 4 467 km (tests/data/worn) on 60E1 1:20 at 8.66 mm of shift toward its flange,
- * pressed 0.15-0.19 mm below the rigid pose. Before the fix such zones had z_rail = inf, s_rail = -1
- * and the slope of the rail profile's first point (`railwear sim` then refused to write
- * contacts.csv.gz; docs/performance.md, "Where a worn step's time goes"). */
+ * pressed 0.15-0.19 mm below the rigid pose. Before the fix such zones had z_rail = inf and
+ * s_rail = -1 (`railwear sim` then refused to write contacts.csv.gz; docs/performance.md, "Where a
+ * worn step's time goes"). */
 static void test_wall_zone_rail_point(void)
 {
     dyn_profile *w = NULL, *r = NULL;

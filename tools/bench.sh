@@ -15,3 +15,9 @@ bash "$root/bench/bench_worn_wheels.sh" "$build"
 # half an hour; RAILWEAR_BENCH_KM shortens it
 echo "== bench_campaign.sh"
 bash "$root/bench/bench_campaign.sh" "$build" "${RAILWEAR_BENCH_KM:-5000}"
+# the demo to its first reprofiling limit with 2 threads (issue 6's 10 min aim), 10-20 minutes;
+# RAILWEAR_BENCH_REPROFILING=0 leaves it out
+if [ "${RAILWEAR_BENCH_REPROFILING:-1}" != 0 ]; then
+  echo "== bench_reprofiling.sh"
+  bash "$root/bench/bench_reprofiling.sh" "$build" 2
+fi

@@ -447,14 +447,18 @@ static void fill_point(const dyn_contact_geom *g, const ws_frame *f, const rail_
     if (zr == HUGE_VAL) {
         /* The vertical line from the wheel point misses the rail head: a zone on a worn flange wall
          * (steep samples, whose gap the field measures along the wheel's normal) with its reference
-         * point beside the head's gauge face. Its rail point is the face's at the wheel point's
-         * height, not the rail profile's first point at an infinite height (which gave such zones
-         * z_rail = inf and that point's slope and curvature). */
+         * point beside the head's gauge face. Its rail point (the record's position, the arc length
+         * rail wear goes to) is the face's at the wheel point's height, no longer z_rail = inf and
+         * s_rail = -1. Its slope and curvature stay those of the rail profile's first point (the
+         * face's lower end, below): taking the face point's instead changed the demo's worn-flange
+         * dynamics from 4 465 km on, and that run failed at 7 512 km (docs/performance.md). */
         double yw_r, zw_r, sf = 0;
         track_to_rail(m, P[1], P[2], &yw_r, &zw_r);
         if (rail_table_at(&g->ft[side], zw_r, &sf) == HUGE_VAL) sf = 0; /* (below the face: its end) */
-        dyn_profile_eval_near(g->rail[side], sf, &h->rail, &rp);
-        yr = rp.y, zr = rp.z, sr = rp.s;
+        dyn_profile_point fp;
+        dyn_profile_eval_near(g->rail[side], sf, &h->rail, &fp);
+        yr = fp.y, zr = fp.z, sr = fp.s;
+        dyn_profile_eval_near(g->rail[side], 0.0, &h->rail, &rp);
     }
     cp->x_track = P[0], cp->y_track = P[1], cp->z_track = P[2];
     cp->y_wheel = wp.y, cp->z_wheel = wp.z, cp->s_wheel = s;
