@@ -522,13 +522,11 @@ static int write_wear_rates(const char *path, const rw_mission *m, const profile
  * are deterministic; the wall time is the machine's and is the only column that varies between runs. */
 static int write_case_costs(const char *path, const rw_mission *m, const case_result *res)
 {
-    static const char *const cols[] = {"case", "weight", "solver_retries", "solver_steps", "rhs_evals",
-                                       "jacobian_rhs_evals", "simulated_s", "wall_s"};
-    enum { NCOL = sizeof cols / sizeof cols[0] };
+    static const char header[] =
+        "case,weight,solver_retries,solver_steps,rhs_evals,jacobian_rhs_evals,simulated_s,wall_s";
     size_t n = m->n_cases;
-    char **rows = calloc(n, sizeof *rows), header[256] = "";
+    char **rows = calloc(n, sizeof *rows);
     int rc = rows ? 0 : dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
-    for (int c = 0; c < NCOL; c++) snprintf(header + strlen(header), sizeof header - strlen(header), "%s%s", c ? "," : "", cols[c]);
     for (size_t i = 0; rc == 0 && i < n; i++) {
         const double *st = res[i].stats;
         char row[512];

@@ -281,11 +281,16 @@ static size_t find_interval_near(const dyn_profile *p, double t, size_t guess)
     return find_interval(p, t);
 }
 
-static int eval_at(const dyn_profile *p, double t, size_t *hint, dyn_profile_point *out)
+/* Arc length clamped to [0, length] (NaN to 0), as every evaluation takes it. */
+static double clamp_arc(const dyn_profile *p, double t)
 {
     double L = p->s[p->n - 1];
-    if (!(t >= 0)) t = 0;
-    if (t > L) t = L;
+    return !(t >= 0) ? 0 : t > L ? L : t;
+}
+
+static int eval_at(const dyn_profile *p, double t, size_t *hint, dyn_profile_point *out)
+{
+    t = clamp_arc(p, t);
     size_t i = hint && *hint < p->n - 1 ? find_interval_near(p, t, *hint) : find_interval(p, t);
     if (hint) *hint = i;
     double h = p->s[i + 1] - p->s[i];
@@ -321,11 +326,7 @@ int dyn_profile_eval_near(const dyn_profile *p, double t, size_t *hint, dyn_prof
     return eval_at(p, t, hint, out);
 }
 
-size_t dyn_profile_interval(const dyn_profile *p, double t)
-{
-    double L = p->s[p->n - 1];
-    return find_interval(p, !(t >= 0) ? 0 : t > L ? L : t);
-}
+size_t dyn_profile_interval(const dyn_profile *p, double t) { return find_interval(p, clamp_arc(p, t)); }
 
 int dyn_profile_s_at_y(const dyn_profile *p, double y, double s_from, double s_to, double *s_out)
 {
