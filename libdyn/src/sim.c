@@ -107,6 +107,27 @@ typedef struct {
     sim_side side;
 } zone_memo;
 
+/* What one wheel's contact adds to the equations: per loaded zone, in zone order, the increments
+ * of the wheelset's lateral and vertical force, roll and yaw moments, spin torque, the vehicle's
+ * longitudinal force and the rail's loads (applied by apply_wheel_load in that order, so a
+ * replayed load sums to the same bits as a computed one). */
+typedef struct {
+    int n;
+    double fy[SIM_MAX_ZONES], fz[SIM_MAX_ZONES], mx[SIM_MAX_ZONES], mz[SIM_MAX_ZONES], fx[SIM_MAX_ZONES],
+        tq[SIM_MAX_ZONES], fu[SIM_MAX_ZONES], fw[SIM_MAX_ZONES], mth[SIM_MAX_ZONES];
+} wheel_load;
+
+/* A wheel's last contact load and every input it came from (the loop in eval reads nothing else
+ * that changes during a run): the columns of a finite-difference Jacobian that move other bodies
+ * meet them unchanged and replay the load instead of the creep forces of every zone. */
+#define WHEEL_KEY_N 19
+typedef struct {
+    const sim_table *tb;
+    double key[WHEEL_KEY_N];
+    int valid;
+    wheel_load load;
+} wheel_memo;
+
 struct dyn_sim {
     dyn_vehicle veh;
     dyn_sim_options opt;
@@ -152,6 +173,7 @@ struct dyn_sim {
     /* colored Jacobian groups: block starts/lengths */
     int blk_start[NB + 1], blk_len[NB + 1], nblk;
     zone_memo memo[DYN_VEH_NWS][2]; /* last gap-field zones of each wheel (field_side_memo) */
+    wheel_memo wmemo[DYN_VEH_NWS][2]; /* last contact load of each wheel (eval) */
 };
 
 /* Record buffers filled by an output evaluation: room for every zone a wheel can carry
@@ -409,6 +431,22 @@ static int field_side_memo(dyn_sim *S, int ws, int side, const sim_table *tb, do
     return 0;
 }
 
+/* Adds a wheel's contact load to its wheelset's forces, spin torque, the longitudinal total and the
+ * rail loads, zone by zone in the order the zones were computed. */
+static void apply_wheel_load(const wheel_load *L, double Fb[6], double *Tspin, double *Fx_total, double *Fu,
+                             double *Fw, double *Mth)
+{
+    for (int z = 0; z < L->n; z++) {
+        Fb[1] += L->fy[z];
+        Fb[2] += L->fz[z];
+        Fb[3] += L->mx[z];
+        Fb[5] += L->mz[z];
+        *Tspin += L->tq[z];
+        *Fx_total += L->fx[z];
+        *Fu += L->fu[z], *Fw += L->fw[z], *Mth += L->mth[z];
+    }
+}
+
 static int eval(dyn_sim *S, double t, const double *y, double *yd, sim_rec *R)
 {
     const dyn_vehicle *veh = &S->veh;
@@ -567,119 +605,129 @@ static int eval(dyn_sim *S, double t, const double *y, double *yd, sim_rec *R)
                 snprintf(S->rhs_msg, sizeof S->rhs_msg, "no contact table for wheelset %d side %d", i, sd);
                 return -1;
             }
-            sim_side sdat;
-            sdat.has_geo = 0;
-            const sim_side *zs = &sdat;
-            /* Flexible track: the rigid-table path. With the gap field the moving rail masses (60 kg,
-             * 0.7 kg m^2) react to the jumps of its zone positions along the rail head (a zone's lever
-             * yr and angle move at once when zones merge or split): Newton failed at steps of 1e-7 s
-             * (CV_TOO_MUCH_WORK in the R = 183 m case); the table path blends such jumps over 1 mm. */
-            double yl = yw - shift;
-            if (tb->field && !S->td->flex.enabled ? field_side_memo(S, i, sd, tb, yl, zw, rl, dzr, &zs)
-                          : sim_table_side(tb, sd, yl, &sdat)) {
-                /* the gap field is indexed by the shift of the wheel's lowest point, y - r0 roll: a
-                 * Newton iterate with a wild roll leaves it as well as a real flange climb does */
-                snprintf(S->rhs_msg, sizeof S->rhs_msg,
-                         "wheelset %d %s wheel: lateral shift %.2f mm relative to its rail, roll %.2g rad: outside "
-                         "the contact table (+-%g mm, roll included): flange climb, derailment or a diverging "
-                         "Newton iterate",
-                         i, sd ? "right" : "left", yl, rl, S->table_y_max_mm);
-                return 1;
-            }
+            wheel_memo *WM = &S->wmemo[i][sd];
+            const double key[WHEEL_KEY_N] = {yw,  shift, shift_d, dzr, zw, rl,       rth,   zwd,   rld, rwd,
+                                             rthd, ywd,  V,       k,   spin[sd], yawd, yaw, P->mu, P->mu_flange};
             double Fu = 0, Fw = 0, Mth = 0;
-            dyn_wheel_sample *wsmp = ws_s ? &ws_s->w[sd] : NULL;
-            double Nbest = -1, Fwy = 0, Fwz = 0;
-            for (int kp = 0; kp < zs->n; kp++) {
-                const sim_cpt *c = &zs->p[kp];
-                double dl = c->delta + sg * rth, cd = cos(dl), sdl = sin(dl);
-                double over = (zw - zs->z_axle) + (rl - zs->roll) * c->yc - (dzr + c->yr * rth) - c->gap;
-                double pen = over * cd;
-                if (!(pen > 0)) continue;
-                double A = c->A, Bc = c->B;
-                if (!(Bc > S->opt.material.b_min_ratio * A)) Bc = S->opt.material.b_min_ratio * A;
-                double hm, hn, hr;
-                sim_hertz_shape(&S->look, A / Bc, &hm, &hn, &hr);
-                double Q = sqrt(pen / (hr * (A + Bc)));
-                double Nel = 4.0 / 3.0 * S->look.Estar * (A + Bc) * Q * Q * Q;
-                double kN = 1.5 * Nel / pen;
-                /* approach rate: relative velocity of the wheel point along the rail's normal */
-                double over_d = zwd + rld * c->yc - (rwd + c->yr * rthd);
-                double pen_d = over_d * cd - (ywd - shift_d) * sdl;
-                double N = Nel + S->opt.contact_damping * kN * pen_d;
-                if (N < 0) N = 0;
-                double a = hm * Q, bb = hn * Q; /* (of the full patch; w only scales the loads) */
-                double Om = spin[sd];
-                double vx = V * (1 - k * (yw + c->yc)) - Om * c->r - yawd * c->yc;
-                double vy = ywd - shift_d - (yawd + V * k) * yaw * c->yc - (rld + Om * yaw) * c->r;
-                double vz = zwd + rld * c->yc - rwd;
-                double xi = vx / V, eta = (vy * cd + vz * sdl) / V, phi = (Om * sdl + (yawd + V * k) * cd) / V;
-                int flange = fabs(dl) > S->opt.material.flange_angle_rad;
-                double mu = flange ? P->mu_flange : P->mu;
-                dyn_creep_result cr;
-                if (N > 0) {
-                    int rc = creep_forces(S, a, bb, N, mu, xi, eta, phi, V, &cr);
-                    if (rc) {
-                        snprintf(S->rhs_msg, sizeof S->rhs_msg, "creep model failed: %s", dyn_error_message());
-                        return 1;
-                    }
-                } else {
-                    memset(&cr, 0, sizeof cr);
+            if (!R && WM->valid && WM->tb == tb && memcmp(WM->key, key, sizeof key) == 0) {
+                apply_wheel_load(&WM->load, F[b], &Tspin[sd], &Fx_total, &Fu, &Fw, &Mth);
+            } else {
+                WM->valid = 0;
+                wheel_load *LD = &WM->load;
+                LD->n = 0;
+                sim_side sdat;
+                sdat.has_geo = 0;
+                const sim_side *zs = &sdat;
+                /* Flexible track: the rigid-table path. With the gap field the moving rail masses (60 kg,
+                 * 0.7 kg m^2) react to the jumps of its zone positions along the rail head (a zone's lever
+                 * yr and angle move at once when zones merge or split): Newton failed at steps of 1e-7 s
+                 * (CV_TOO_MUCH_WORK in the R = 183 m case); the table path blends such jumps over 1 mm. */
+                double yl = yw - shift;
+                if (tb->field && !S->td->flex.enabled ? field_side_memo(S, i, sd, tb, yl, zw, rl, dzr, &zs)
+                              : sim_table_side(tb, sd, yl, &sdat)) {
+                    /* the gap field is indexed by the shift of the wheel's lowest point, y - r0 roll: a
+                     * Newton iterate with a wild roll leaves it as well as a real flange climb does */
+                    snprintf(S->rhs_msg, sizeof S->rhs_msg,
+                             "wheelset %d %s wheel: lateral shift %.2f mm relative to its rail, roll %.2g rad: outside "
+                             "the contact table (+-%g mm, roll included): flange climb, derailment or a diverging "
+                             "Newton iterate",
+                             i, sd ? "right" : "left", yl, rl, S->table_y_max_mm);
+                    return 1;
                 }
-                if (c->w < 1) N *= c->w, cr.Fx *= c->w, cr.Fy *= c->w;
-                double Ft[3] = {cr.Fx, cr.Fy * cd + N * sdl, cr.Fy * sdl - N * cd};
-                F[b][1] += Ft[1];
-                F[b][2] += Ft[2];
-                F[b][3] += c->yc * Ft[2] - c->zc * Ft[1];
-                F[b][5] += -c->yc * Ft[0];
-                Tspin[sd] += -c->r * Ft[0];
-                Fx_total += Ft[0];
-                double fu = sg * (-Ft[1]), fw = -Ft[2];
-                Fu += fu, Fw += fw, Mth += fu * (H - c->zr) + fw * c->yr;
-                if (R) {
-                    Fwy += Ft[1], Fwz += Ft[2];
-                    if (N > 0 && R->npat < sizeof R->pat / sizeof R->pat[0]) {
-                        dyn_sim_patch *pp = &R->pat[R->npat++];
-                        memset(pp, 0, sizeof *pp);
-                        pp->t_s = R->t;
-                        pp->s_m = P->s_m;
-                        pp->wheelset = i;
-                        pp->side = sd;
-                        dyn_patch *pa = &pp->patch;
-                        if (zs->has_geo) pa->geo = zs->geo[kp];
-                        else sim_table_point(tb, sd, c, &pa->geo);
-                        pa->geo.gap_mm = -over;
-                        pa->geo.contact_angle_rad = dl;
-                        pa->penetration_mm = pen;
-                        dyn_hertz_result *h = &pa->hertz;
-                        h->A = A, h->B = Bc, h->N = N, h->Estar = S->look.Estar, h->a = a, h->b = bb, h->m = hm, h->n = hn;
-                        h->r = hr, h->Q = Q, h->p0 = 3 * N / (2 * M_PI * a * bb), h->delta = pen, h->stiffness = kN;
-                        pa->mu = mu, pa->xi = xi, pa->eta = eta, pa->phi = phi, pa->creep = cr, pa->N = N, pa->V = V;
-                        double n3[3] = {0, -sdl, cd}, t2[3] = {0, cd, sdl};
-                        for (int m3 = 0; m3 < 3; m3++) pa->f_rail[m3] = N * n3[m3] - cr.Fx * (m3 == 0) - cr.Fy * t2[m3];
-                        pa->slip_power_W = fabs(cr.Fx * xi + cr.Fy * eta) * V * 1e-3;
-                    }
+                dyn_wheel_sample *wsmp = ws_s ? &ws_s->w[sd] : NULL;
+                double Nbest = -1, Fwy = 0, Fwz = 0;
+                for (int kp = 0; kp < zs->n; kp++) {
+                    const sim_cpt *c = &zs->p[kp];
+                    double dl = c->delta + sg * rth, cd = cos(dl), sdl = sin(dl);
+                    double over = (zw - zs->z_axle) + (rl - zs->roll) * c->yc - (dzr + c->yr * rth) - c->gap;
+                    double pen = over * cd;
+                    if (!(pen > 0)) continue;
+                    double A = c->A, Bc = c->B;
+                    if (!(Bc > S->opt.material.b_min_ratio * A)) Bc = S->opt.material.b_min_ratio * A;
+                    double hm, hn, hr;
+                    sim_hertz_shape(&S->look, A / Bc, &hm, &hn, &hr);
+                    double Q = sqrt(pen / (hr * (A + Bc)));
+                    double Nel = 4.0 / 3.0 * S->look.Estar * (A + Bc) * Q * Q * Q;
+                    double kN = 1.5 * Nel / pen;
+                    /* approach rate: relative velocity of the wheel point along the rail's normal */
+                    double over_d = zwd + rld * c->yc - (rwd + c->yr * rthd);
+                    double pen_d = over_d * cd - (ywd - shift_d) * sdl;
+                    double N = Nel + S->opt.contact_damping * kN * pen_d;
+                    if (N < 0) N = 0;
+                    double a = hm * Q, bb = hn * Q; /* (of the full patch; w only scales the loads) */
+                    double Om = spin[sd];
+                    double vx = V * (1 - k * (yw + c->yc)) - Om * c->r - yawd * c->yc;
+                    double vy = ywd - shift_d - (yawd + V * k) * yaw * c->yc - (rld + Om * yaw) * c->r;
+                    double vz = zwd + rld * c->yc - rwd;
+                    double xi = vx / V, eta = (vy * cd + vz * sdl) / V, phi = (Om * sdl + (yawd + V * k) * cd) / V;
+                    int flange = fabs(dl) > S->opt.material.flange_angle_rad;
+                    double mu = flange ? P->mu_flange : P->mu;
+                    dyn_creep_result cr;
                     if (N > 0) {
-                        wsmp->n_contact++;
-                        wsmp->Tgamma_N += fabs(cr.Fx * xi) + fabs(cr.Fy * eta);
-                        if (flange) wsmp->flange = 1;
+                        int rc = creep_forces(S, a, bb, N, mu, xi, eta, phi, V, &cr);
+                        if (rc) {
+                            snprintf(S->rhs_msg, sizeof S->rhs_msg, "creep model failed: %s", dyn_error_message());
+                            return 1;
+                        }
+                    } else {
+                        memset(&cr, 0, sizeof cr);
                     }
-                    if (N > Nbest) {
-                        Nbest = N;
-                        wsmp->y_wheel_mm = c->yw, wsmp->y_rail_mm = c->yr, wsmp->contact_angle_rad = dl;
-                        wsmp->xi = xi, wsmp->eta = eta, wsmp->phi = phi, wsmp->N_N = N, wsmp->mu = mu;
+                    if (c->w < 1) N *= c->w, cr.Fx *= c->w, cr.Fy *= c->w;
+                    double Ft[3] = {cr.Fx, cr.Fy * cd + N * sdl, cr.Fy * sdl - N * cd};
+                    double fu = sg * (-Ft[1]), fw = -Ft[2];
+                    int z = LD->n++;
+                    LD->fy[z] = Ft[1], LD->fz[z] = Ft[2], LD->mx[z] = c->yc * Ft[2] - c->zc * Ft[1];
+                    LD->mz[z] = -c->yc * Ft[0], LD->tq[z] = -c->r * Ft[0], LD->fx[z] = Ft[0];
+                    LD->fu[z] = fu, LD->fw[z] = fw, LD->mth[z] = fu * (H - c->zr) + fw * c->yr;
+                    if (R) {
+                        Fwy += Ft[1], Fwz += Ft[2];
+                        if (N > 0 && R->npat < sizeof R->pat / sizeof R->pat[0]) {
+                            dyn_sim_patch *pp = &R->pat[R->npat++];
+                            memset(pp, 0, sizeof *pp);
+                            pp->t_s = R->t;
+                            pp->s_m = P->s_m;
+                            pp->wheelset = i;
+                            pp->side = sd;
+                            dyn_patch *pa = &pp->patch;
+                            if (zs->has_geo) pa->geo = zs->geo[kp];
+                            else sim_table_point(tb, sd, c, &pa->geo);
+                            pa->geo.gap_mm = -over;
+                            pa->geo.contact_angle_rad = dl;
+                            pa->penetration_mm = pen;
+                            dyn_hertz_result *h = &pa->hertz;
+                            h->A = A, h->B = Bc, h->N = N, h->Estar = S->look.Estar, h->a = a, h->b = bb, h->m = hm, h->n = hn;
+                            h->r = hr, h->Q = Q, h->p0 = 3 * N / (2 * M_PI * a * bb), h->delta = pen, h->stiffness = kN;
+                            pa->mu = mu, pa->xi = xi, pa->eta = eta, pa->phi = phi, pa->creep = cr, pa->N = N, pa->V = V;
+                            double n3[3] = {0, -sdl, cd}, t2[3] = {0, cd, sdl};
+                            for (int m3 = 0; m3 < 3; m3++) pa->f_rail[m3] = N * n3[m3] - cr.Fx * (m3 == 0) - cr.Fy * t2[m3];
+                            pa->slip_power_W = fabs(cr.Fx * xi + cr.Fy * eta) * V * 1e-3;
+                        }
+                        if (N > 0) {
+                            wsmp->n_contact++;
+                            wsmp->Tgamma_N += fabs(cr.Fx * xi) + fabs(cr.Fy * eta);
+                            if (flange) wsmp->flange = 1;
+                        }
+                        if (N > Nbest) {
+                            Nbest = N;
+                            wsmp->y_wheel_mm = c->yw, wsmp->y_rail_mm = c->yr, wsmp->contact_angle_rad = dl;
+                            wsmp->xi = xi, wsmp->eta = eta, wsmp->phi = phi, wsmp->N_N = N, wsmp->mu = mu;
+                        }
                     }
                 }
-            }
-            if (wsmp) {
-                wsmp->Y_N = sg * (-Fwy);
-                wsmp->Q_N = -Fwz;
-                wsmp->YQ = wsmp->Q_N > 1.0 ? wsmp->Y_N / wsmp->Q_N : 0.0;
-                ws_s->sumY_N += -Fwy;
-                if (W->irail >= 0) {
-                    ws_s->rail_head_dy_mm[sd] = ru + (H - 14.0) * rth; /* at the gauge point */
-                    ws_s->rail_roll_rad[sd] = rth;
-                    ws_s->rail_dz_mm[sd] = rw;
+                if (wsmp) {
+                    wsmp->Y_N = sg * (-Fwy);
+                    wsmp->Q_N = -Fwz;
+                    wsmp->YQ = wsmp->Q_N > 1.0 ? wsmp->Y_N / wsmp->Q_N : 0.0;
+                    ws_s->sumY_N += -Fwy;
+                    if (W->irail >= 0) {
+                        ws_s->rail_head_dy_mm[sd] = ru + (H - 14.0) * rth; /* at the gauge point */
+                        ws_s->rail_roll_rad[sd] = rth;
+                        ws_s->rail_dz_mm[sd] = rw;
+                    }
                 }
+                apply_wheel_load(LD, F[b], &Tspin[sd], &Fx_total, &Fu, &Fw, &Mth);
+                memcpy(WM->key, key, sizeof key);
+                WM->tb = tb, WM->valid = 1;
             }
             if (W->irail >= 0) {
                 /* right-hand curve (curvature > 0): left rail outer */
