@@ -118,8 +118,9 @@ typedef struct {
 } wheel_load;
 
 /* A wheel's last contact load and every input it came from (the loop in eval reads nothing else
- * that changes during a run): the columns of a finite-difference Jacobian that move other bodies
- * meet them unchanged and replay the load instead of the creep forces of every zone. */
+ * that changes during a run: a new input of that loop must join the key, or a replay would return
+ * a stale load): the columns of a finite-difference Jacobian that move other bodies meet them
+ * unchanged and replay the load instead of the creep forces of every zone. */
 #define WHEEL_KEY_N 19
 typedef struct {
     const sim_table *tb;
