@@ -414,37 +414,20 @@ static int write_summary(const char *path, const rw_mission *m, const rw_campaig
     return rc;
 }
 
-/* The order in which a step hands out its cases: the dearest of the previous step first (cost[i], its
- * wall time; equal costs, and the first step, in the mission's order). A dear case drawn last keeps
- * one thread busy while the others have nothing left: on the 5 000 km demo that idled 2 % of the
- * cases' time. The cost moves from step to step slowly enough for the last one to be a good guess. */
-static void case_order(const double *cost, int n, int *order)
-{
-    for (int i = 0; i < n; i++) {
-        int k = i;
-        for (; k > 0 && cost[order[k - 1]] < cost[i]; k--) order[k] = order[k - 1];
-        order[k] = i;
-    }
-}
-
 /* Case results of one step. Threads and ranks take the cases from the queue (case_queue.h); every
  * case writes only its own slot, and the sums run in case order, so the numbers do not depend on who
- * ran what, nor on the order. With MPI the owner of each case then sends its slot to the other ranks.
- * cost: each case's wall time in the previous step (read), then in this one (written; the same on
- * every rank). */
+ * ran what. With MPI the owner of each case then sends its slot to the other ranks. */
 static int run_step_cases(const rw_mission *m, const rw_campaign_opts *o, rw_case_queue *queue, int step,
-                          const profiles_t *pr, const wear_law *law, case_result *res, double *cost)
+                          const profiles_t *pr, const wear_law *law, case_result *res)
 {
     int n = (int)m->n_cases;
-    int *owner = calloc((size_t)n + 1, sizeof *owner), *order = malloc(((size_t)n + 1) * sizeof *order);
+    int *owner = calloc((size_t)n + 1, sizeof *owner);
     dyn_table_cache *tables = NULL;
-    if (!owner || !order || dyn_table_cache_create(&tables)) {
-        free(owner), free(order);
+    if (!owner || dyn_table_cache_create(&tables)) {
+        free(owner);
         return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
     }
-    case_order(cost, n, order);
-    int rc = rw_case_queue_begin(queue, n, order);
-    free(order);
+    int rc = rw_case_queue_begin(queue, n);
     for (int i = 0; i < n; i++) memset(&res[i], 0, sizeof res[i]);
     if (rc == 0) {
 #pragma omp parallel num_threads(o->threads)
@@ -482,7 +465,6 @@ static int run_step_cases(const rw_mission *m, const rw_campaign_opts *o, rw_cas
 #endif
     free(owner);
     if (rc) return rc;
-    for (int i = 0; i < n; i++) cost[i] = res[i].stats[STAT_WALL_S];
     for (int i = 0; i < n; i++)
         if (res[i].rc) return dyn_error_set(res[i].rc, NULL, 0, "%s", res[i].msg);
     return 0;
@@ -562,13 +544,13 @@ static int write_case_costs(const char *path, const rw_mission *m, const case_re
 static int wear_step(const rw_mission *m, const rw_campaign_opts *o, rw_case_queue *queue, int step,
                      const profiles_t *pr, const wear_law *law, double remaining_km, profiles_t *next,
                      double *step_km, const char **by, double depth[DYN_VEH_NWS][2], const char *rates_path,
-                     const char *costs_path, double *case_cost)
+                     const char *costs_path)
 {
     size_t n = m->n_cases;
     case_result *res = calloc(n, sizeof *res);
     wear_dist *wd[DYN_VEH_NWS][2] = {{NULL}}, *rd[RW_CKPT_MAX_RAILS] = {NULL};
     if (!res) return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
-    int rc = run_step_cases(m, o, queue, step, pr, law, res, case_cost);
+    int rc = run_step_cases(m, o, queue, step, pr, law, res);
     for (size_t i = 0; i < n; i++)
         if (res[i].retries && res[i].rc == 0 && o->mpi_rank == 0) /* (every rank has the counts) */
             fprintf(stderr, "railwear campaign: step %d: case '%s' needed %d solver retr%s (more Newton iterations, "
@@ -719,8 +701,6 @@ int rw_campaign_run(const rw_mission *m, const rw_campaign_opts *o, rw_campaign_
     }
     rw_case_queue *queue = NULL;
     if (rc == 0) rc = rw_case_queue_create(&queue, o->mpi_rank, o->mpi_size);
-    double *case_cost = calloc(m->n_cases + 1, sizeof *case_cost); /* the previous step's, for the order */
-    if (rc == 0 && !case_cost) rc = dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
     while (rc == 0 && ck.distance_km < total_km * (1 - 1e-12) && ck.step < m->max_steps &&
            !(m->stop_at_limit && ck.interval_found)) {
         profiles_t next = {0};
@@ -731,7 +711,7 @@ int rw_campaign_run(const rw_mission *m, const rw_campaign_opts *o, rw_campaign_
         snprintf(costs_path, sizeof costs_path, "%s/step%04d_cases.csv", prof_dir, ck.step + 1);
         int writes = o->mpi_rank == 0 && !o->history_only;
         rc = wear_step(m, o, queue, ck.step + 1, &cur, law, total_km - ck.distance_km, &next, &step_km, &by, depth,
-                       writes ? rates_path : NULL, writes ? costs_path : NULL, case_cost);
+                       writes ? rates_path : NULL, writes ? costs_path : NULL);
         wear_wheel_params wnow[DYN_VEH_NWS][2];
         if (rc == 0) rc = measure_wheels(&next, wnow);
         if (rc) {
@@ -783,7 +763,6 @@ int rw_campaign_run(const rw_mission *m, const rw_campaign_opts *o, rw_campaign_
         progress_line(o, ck.step, ck.distance_km, total_km, t0, wprev);
     }
     rw_case_queue_free(queue);
-    free(case_cost);
     if (o->progress && o->mpi_rank == 0) fputc('\n', stderr);
     double wall = now_s() - t0;
     if (rc == 0 && o->mpi_rank == 0) {

@@ -5,7 +5,6 @@
 
 #include <stdint.h>
 #include <stdlib.h>
-#include <string.h>
 
 #ifdef RW_HAVE_MPI
 #include <mpi.h>
@@ -18,7 +17,6 @@ struct rw_case_queue {
     int64_t next;      /* without MPI: the next ticket */
     int64_t fetched;   /* with MPI: tickets this rank drew in the step (one past the end per thread) */
     unsigned char *mine; /* [n]: this rank ran the case */
-    int *order;          /* [n]: the case of each ticket of the step */
 #ifdef RW_HAVE_MPI
     MPI_Win win;       /* one int64_t counter on rank 0 */
     int64_t *counter;
@@ -47,19 +45,11 @@ int rw_case_queue_create(rw_case_queue **q, int mpi_rank, int mpi_size)
     return 0;
 }
 
-int rw_case_queue_begin(rw_case_queue *q, int n_cases, const int *order)
+int rw_case_queue_begin(rw_case_queue *q, int n_cases)
 {
-    free(q->mine), free(q->order);
+    free(q->mine);
     q->mine = calloc((size_t)n_cases + 1, 1);
-    q->order = malloc(((size_t)n_cases + 1) * sizeof *q->order);
-    if (!q->mine || !q->order) return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
-    for (int i = 0; i < n_cases; i++) {
-        int c = q->order[i] = order ? order[i] : i;
-        if (c < 0 || c >= n_cases || q->mine[c]) /* (mine marks the cases seen, cleared below) */
-            return dyn_error_set(DYN_EINVAL, NULL, 0, "case order: not a permutation of the step's %d cases", n_cases);
-        q->mine[c] = 1;
-    }
-    memset(q->mine, 0, (size_t)n_cases + 1);
+    if (!q->mine) return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
     q->n = n_cases;
     q->fetched = 0;
     if (q->size == 1) q->base = q->next = 0;
@@ -87,9 +77,8 @@ int rw_case_queue_next(rw_case_queue *q)
     }
     int64_t i = t - q->base;
     if (i < 0 || i >= q->n) return -1;
-    int c = q->order[i];
-    q->mine[c] = 1; /* each ticket is drawn once, and order is a permutation: no other thread writes this cell */
-    return c;
+    q->mine[i] = 1; /* each ticket is drawn once: no other thread writes this cell */
+    return (int)i;
 }
 
 int rw_case_queue_end(rw_case_queue *q, int *owner)
@@ -119,6 +108,6 @@ void rw_case_queue_free(rw_case_queue *q)
         MPI_Win_free(&q->win);
     }
 #endif
-    free(q->mine), free(q->order);
+    free(q->mine);
     free(q);
 }

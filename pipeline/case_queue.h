@@ -1,10 +1,9 @@
 /* railwear pipeline — the cases of a wear step handed out to the threads of every rank (issue 6).
  *
- * Each case index of a step goes once to whichever thread asks next, on any rank, in an order the
- * caller gives (the campaign: the dearest cases of the previous step first, so that no thread starts
- * a long case when the others are nearly done). The cases of a step differ in cost by 10x and more
- * (a worn flange in one curve hand), and which case is dear moves from step to step, so a fixed split
- * (rank r runs i = r mod size) leaves a rank idle for a third of the step. Who ran a case never changes its result (a case's numbers depend on its inputs only), so the
+ * Each case index of a step goes once to whichever thread asks next, on any rank. The cases of a step
+ * differ in cost by 10x and more (a worn flange in one curve hand), and which case is dear moves from
+ * step to step, so a fixed split (rank r runs i = r mod size) leaves a rank idle for a third of the
+ * step. Who ran a case never changes its result (a case's numbers depend on its inputs only), so the
  * campaign's history stays byte-identical whatever the layout.
  *
  * With MPI the next index is a fetch-and-add on a counter in rank 0's memory (an MPI-3 window,
@@ -20,10 +19,8 @@ typedef struct rw_case_queue rw_case_queue;
 /* Creates the queue; collective over MPI_COMM_WORLD when mpi_size > 1 (an MPI build). */
 int rw_case_queue_create(rw_case_queue **q, int mpi_rank, int mpi_size);
 
-/* Starts a step of n_cases cases (every rank, before its first request of the step). order: the
- * cases in the order they are handed out (a permutation of 0 .. n_cases - 1, the same on every rank),
- * or NULL for 0, 1, 2, ... */
-int rw_case_queue_begin(rw_case_queue *q, int n_cases, const int *order);
+/* Starts a step of n_cases cases (every rank, before its first request of the step). */
+int rw_case_queue_begin(rw_case_queue *q, int n_cases);
 
 /* The next case index for the calling thread, or -1 when the step has none left. Thread-safe. */
 int rw_case_queue_next(rw_case_queue *q);
