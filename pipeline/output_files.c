@@ -161,7 +161,9 @@ int rw_csvgz_open(rw_csvgz **out, const char *path, const char *const *columns, 
         return fd;
     }
     w->fd_sync = dup(fd);
-    w->gz = gzdopen(fd, "wb6");
+    /* zlib level 1 (its fastest): level 6 took a quarter of `railwear sim`'s wall time for files
+     * 7-8 % smaller (docs/performance.md, "What the coach's outputs cost") */
+    w->gz = gzdopen(fd, "wb1");
     if (!w->gz || w->fd_sync < 0) {
         int rc = io_error(path, "cannot open gzip stream");
         if (w->gz) gzclose(w->gz);
