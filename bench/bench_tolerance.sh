@@ -26,9 +26,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
 for a in "${tols[@]}"; do
-    # dynamics is replaced as a whole by the including file: keep the mission's other keys
-    printf 'include: %s\nname: bench-tolerance-%s\ndynamics:\n  creep_model: polach\n  output_interval_m: 0.5\n  atol_mm: %s\n' \
-        "$mission" "$a" "$a" >"$work/m$a.yaml"
+    bash "$root/tools/mission-atol.sh" "$mission" "$a" "$work/m$a.yaml" "bench-tolerance-$a"
     /usr/bin/time -f "%e" -o "$work/time$a" "$rw" campaign "$work/m$a.yaml" --distance "$dist" \
         --threads "$threads" --out "$work/run$a" >"$work/log$a" 2>&1 ||
         { echo "bench_tolerance: the campaign with atol_mm $a failed:"; tail -5 "$work/log$a"; exit 1; }
@@ -54,6 +52,7 @@ for a in tols:
     if ref is None:
         ref = row
     rel = lambda i: f"{100 * (row[i] / ref[i] - 1):+.1f}%" if isinstance(row[i], float) and ref[i] else ""
-    print(f"{a:8} {row[0]:7.1f} {row[1]:6d} {row[2]:12d}  {row[3]:8.0f} ({rel(3):>7})  "
+    ivs = f"{row[3]:8.0f}" if isinstance(row[3], float) else f"{str(row[3]):>8}"  # "none": no trend yet
+    print(f"{a:8} {row[0]:7.1f} {row[1]:6d} {row[2]:12d}  {ivs} ({rel(3):>7})  "
           f"{row[4]:6.3f} ({rel(4):>7})  {row[5]:6.3f} ({rel(5):>7})")
 EOF

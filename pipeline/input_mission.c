@@ -253,9 +253,10 @@ int rw_mission_load(rw_mission **out, const char *path)
      * solver's other settings (tests/cli/campaign_convergence, docs/performance.md). 1e-7 with the
      * Newton coefficient 1 failed cases of the mountain-line variants even with the strict retries. */
     m->sim.rtol = 1e-6;
-    /* With rtol 1e-6 the absolute tolerance (the dynamics' 1e-3 mm) sets the step everywhere. 1e-2 mm
-     * was 1.7x faster on the demo, as accurate per case, but maybe 10 % off on the 1:40 variant (within
-     * its run-to-run scatter): bench/bench_tolerance.sh, docs/performance.md. */
+    /* With rtol 1e-6 the absolute tolerance (the dynamics' 1e-3 mm) sets the step everywhere. It agrees
+     * with a 3x tighter ensemble within the run-to-run scatter; 1e-2 mm was 1.7x faster on the demo,
+     * as accurate per case, but as an ensemble it lost 14 % more qR on the 1:40 variant than the
+     * tighter one: bench/bench_tolerance.sh, docs/performance.md. */
     m->path = path;
     m->incline_rad = atan(1.0 / 40.0), m->gauge_mm = 1435.0, m->mu = 0.36, m->mu_flange = 0.36;
     m->distance_km = 5000.0, m->stop_at_limit = 0, m->max_steps = 10000;

@@ -27,9 +27,7 @@ for m in $missions; do
         [ -f "$dir/summary.json" ] && continue # finished before: keep it
         rm -rf "$dir"
         mkdir -p "$out/$m"
-        # the including file replaces dynamics as a whole: the mission's other dynamics keys again
-        printf 'include: %s\ndynamics:\n  creep_model: polach\n  output_interval_m: 0.5\n  atol_mm: %s\n' \
-            "$root/missions/missions/$m.yaml" "$a" >"$out/$m/atol$a.yaml"
+        bash "$root/tools/mission-atol.sh" "$root/missions/missions/$m.yaml" "$a" "$out/$m/atol$a.yaml"
         "$build/railwear" campaign "$out/$m/atol$a.yaml" --out "$dir" --distance "$km" --threads "$threads" \
             >"$out/$m/atol$a.log" 2>&1 ||
             { echo "variant-ensemble: $m with atol_mm $a failed:"; tail -3 "$out/$m/atol$a.log"; exit 1; }
