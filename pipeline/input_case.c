@@ -50,7 +50,8 @@ static int read_solver(const rw_ynode *m, dyn_sim_options *o)
 static int read_contact(const rw_ynode *m, dyn_sim_options *o)
 {
     static const char *const keys[] = {"creep_model", "fastsim_grid", "E_MPa", "nu", "G_MPa", "flange_angle_deg",
-                                       "table_y_max_mm", "table_step_mm", "table_gap_max_mm", "damping_s", NULL};
+                                       "table_y_max_mm", "table_step_mm", "table_gap_max_mm", "damping_s", "normal_law",
+                                       NULL};
     /* order of dyn_creep_in_loop */
     static const char *const creep[] = {"polach", "fastsim", "linear", NULL};
     int rc, c = (int)o->creep;
@@ -58,6 +59,10 @@ static int read_contact(const rw_ynode *m, dyn_sim_options *o)
     if ((rc = rw_ymap_check_keys(m, keys))) return rc;
     if ((rc = rw_yget_enum(m, "creep_model", RW_YOPTIONAL, creep, &c))) return rc;
     o->creep = (dyn_creep_in_loop)c;
+    static const char *const laws[] = {"zones", "strips", NULL}; /* order of dyn_normal_law */
+    int nl = (int)o->normal_law;
+    if ((rc = rw_yget_enum(m, "normal_law", RW_YOPTIONAL, laws, &nl))) return rc;
+    o->normal_law = (dyn_normal_law)nl;
     double grid[2] = {o->fastsim_nx, o->fastsim_ny};
     if ((rc = rw_yget_doubles(m, "fastsim_grid", RW_YOPTIONAL, RW_YRANGE_CLOSED(2, 100), 2, 2, grid, NULL)))
         return rc;

@@ -176,8 +176,9 @@ static int read_limits(const rw_ynode *l, rw_mission *m)
 static int read_dynamics(const rw_ynode *d, rw_mission *m)
 {
     static const char *const keys[] = {"creep_model", "rtol", "atol_mm", "output_interval_m", "jacobian",
-                                       "newton_conv_coef", NULL};
+                                       "newton_conv_coef", "normal_law", NULL};
     static const char *const creep[] = {"polach", "fastsim", "linear", NULL};
+    static const char *const laws[] = {"zones", "strips", NULL}; /* dyn_normal_law order */
     static const char *const jac[] = {"dense", "band", "sparse", NULL}; /* dyn_jacobian_mode order */
     int rc, c = (int)m->sim.creep, j = (int)m->sim.jacobian;
     if ((rc = rw_yexpect_map(d, "dynamics")) || (rc = rw_ymap_check_keys(d, keys))) return rc;
@@ -185,6 +186,9 @@ static int read_dynamics(const rw_ynode *d, rw_mission *m)
     m->sim.creep = (dyn_creep_in_loop)c;
     if ((rc = rw_yget_enum(d, "jacobian", RW_YOPTIONAL, jac, &j))) return rc;
     m->sim.jacobian = (dyn_jacobian_mode)j;
+    int nl = (int)m->sim.normal_law;
+    if ((rc = rw_yget_enum(d, "normal_law", RW_YOPTIONAL, laws, &nl))) return rc;
+    m->sim.normal_law = (dyn_normal_law)nl;
     if ((rc = rw_yget_double(d, "rtol", RW_YOPTIONAL, RW_YRANGE_CLOSED(1e-8, 1e-2), &m->sim.rtol))) return rc;
     if ((rc = rw_yget_double(d, "atol_mm", RW_YOPTIONAL, RW_YRANGE_CLOSED(1e-8, 1.0), &m->sim.atol_mm))) return rc;
     if ((rc = rw_yget_double(d, "newton_conv_coef", RW_YOPTIONAL, RW_YRANGE_CLOSED(1e-3, 1.0), &m->sim.newton_conv_coef)))

@@ -2,13 +2,14 @@
  * contact): the sum of the lateral wheel-rail forces on the vehicle balances the uncompensated
  * centrifugal force m (v^2/R - g h/s) within 3 %, and the outer-minus-inner wheel load difference
  * matches the roll-moment balance of the vehicle within 5 % (body forces at the CoGs, rail forces at
- * the contact points, gyroscopic moment of the wheelsets; details below). */
+ * the contact points, gyroscopic moment of the wheelsets; details below). Both normal contact laws
+ * (the zones' and the strip law, dyn/sim.h): the balances are conservation laws, whatever the law. */
 #include "test_sim_util.h"
 #include "testing.h"
 
-int main(void)
+static void run_case(dyn_normal_law law)
 {
-    gsl_set_error_handler_off();
+    printf("normal law: %s\n", law == DYN_NORMAL_STRIPS ? "strips" : "zones");
     dyn_profile *w = NULL, *r = NULL;
     CHECK_OK(dyn_profile_builtin(&w, "s1002", 0.5, 0));
     CHECK_OK(dyn_profile_builtin(&r, "60e1", 0.5, 0));
@@ -26,9 +27,10 @@ int main(void)
     o.s_start_m = 20.0;
     o.s_end_m = 300.0;
     o.ds_out_m = 0.5;
+    o.normal_law = law;
     dyn_sim *S = NULL;
     CHECK_OK(dyn_sim_create(&S, &v, &T.track, &o));
-    if (!S) TEST_MAIN_END();
+    if (!S) return;
     CHECK_OK(dyn_sim_run(S, NULL, NULL));
     size_t n;
     const dyn_sim_sample *sm = dyn_sim_samples(S, &n);
@@ -108,5 +110,12 @@ int main(void)
     printf("sim %.1f s, wall %.2f s, RTF %.0f, steps %ld\n", su->sim_time_s, su->wall_time_s, su->real_time_factor, su->n_steps);
     dyn_sim_free(S);
     dyn_profile_free(w), dyn_profile_free(r);
+}
+
+int main(void)
+{
+    gsl_set_error_handler_off();
+    run_case(DYN_NORMAL_ZONES);
+    run_case(DYN_NORMAL_STRIPS);
     TEST_MAIN_END();
 }

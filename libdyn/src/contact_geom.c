@@ -867,7 +867,16 @@ static void emit_zone(const zone_ctx *c, size_t lo, size_t hi, double w, dyn_gap
         under += ha >= ramp && hb >= ramp ? ds : ds * ramp_mean(ha, hb, ramp); /* (most stretches: fully) */
     }
     double half_w = 0.5 * under / ZONE_RAMP_PARABOLA;
+    /* the zone's share of the strip law's load (dyn_gap_field_strips, here on the rows' linear
+     * interpolation): every overlapping sample, its arc length times its normal approach */
+    double strip = 0;
+    for (size_t q = lo; q <= hi; q++) {
+        if (!(gap[q] < 0)) continue;
+        size_t qa = q > 0 ? q - 1 : q, qb = q + 1 < c->n ? q + 1 : q;
+        strip += 0.5 * fabs(s_w[qb] - s_w[qa]) * steep_cos(c->dF[q]) * -gap[q];
+    }
     dyn_gap_zone *z = &zones[(*n_zones)++];
+    z->strip_mm2 = strip;
     spline_hints h = {c->iv_w[deep], SIZE_MAX};
     fill_point(c->g, &c->fm, &c->m, c->side, sref, &h, &z->geo);
     /* normal approach; on a steep deepest sample the field held n / steep_cos: undo that, and give
@@ -1064,5 +1073,62 @@ int dyn_gap_field_zones(const dyn_gap_field *f, int side, double y, double z_axl
     for (int q = 0; q < nseg; q++) emit_zone(&zc, seg[q].lo, seg[q].hi, seg[q].w, zones, n_zones);
     if (gap != stack) free(gap);
     if (clear != clear_stack) free(clear);
+    return 0;
+}
+
+/* The strip law (dyn/contact.h). Each sample's stored gap is its vertical overlap, or on a steep
+ * sample its normal one over cos a_c (steep_cos): either way the normal approach is cos a_c times
+ * it, so U_q = 1/2 c ds cos^2 a_c overlap^2. The rows are joined by the cubic Hermite curve with
+ * central-difference slopes (Catmull-Rom; linear next to the field's ends or a sample without rail),
+ * whose slope in y is continuous: with linear rows the lateral force would jump at every row. */
+int dyn_gap_field_strips(const dyn_gap_field *f, int side, double y, double z_axle, double roll, double rail_dz,
+                         double c, double *Qy, double *Qz, double *Qroll, double *U)
+{
+    const dyn_contact_geom *g = f->g;
+    *Qy = *Qz = *Qroll = *U = 0;
+    double r0 = g->track.r0_mm, ye = y - r0 * roll;
+    double t = (ye - f->y0) / f->dy;
+    if (!(t >= 0) || t > (double)(f->ny - 1))
+        return dyn_error_set(DYN_EINVAL, NULL, 0, "lateral shift %.2f mm outside the gap field (+-%.1f mm)", ye, -f->y0);
+    size_t k = (size_t)t;
+    if (k >= f->ny - 1) k = f->ny - 2;
+    double fr = t - (double)k, dz = z_axle + r0;
+    size_t ntot = f->ns[side];
+    size_t w0 = f->win[side][2 * k], w1 = f->win[side][2 * k + 3];
+    if (f->win[side][2 * k + 2] < w0) w0 = f->win[side][2 * k + 2];
+    if (f->win[side][2 * k + 1] > w1) w1 = f->win[side][2 * k + 1];
+    const double *g1 = f->g0[side] + k * ntot, *g2 = g1 + ntot;
+    const double *g0 = k > 0 ? g1 - ntot : NULL, *g3 = k + 2 < f->ny ? g2 + ntot : NULL;
+    const double *u = f->u[side], *vk = f->vk[side], *s = g->ws[side].s, *dF = g->ws[side].dF;
+    /* Hermite basis and its derivative in fr */
+    double h00 = (1 + 2 * fr) * (1 - fr) * (1 - fr), h10 = fr * (1 - fr) * (1 - fr), h01 = fr * fr * (3 - 2 * fr),
+           h11 = fr * fr * (fr - 1);
+    double d00 = 6 * fr * fr - 6 * fr, d10 = 3 * fr * fr - 4 * fr + 1, d01 = -d00, d11 = 3 * fr * fr - 2 * fr;
+    double qy = 0, qz = 0, qr = 0, uu = 0;
+    for (size_t q = w0; q < w1; q++) {
+        double p1 = g1[q], p2 = g2[q];
+        if (p1 == HUGE_VAL || p2 == HUGE_VAL) continue;
+        double lift = vk[q] * (dz + u[q] * roll - rail_dz);
+        /* far from contact: the cubic departs from the chord by a few micrometres at most */
+        if (p1 + fr * (p2 - p1) - lift > 0.05) continue;
+        double p0 = g0 ? g0[q] : HUGE_VAL, p3 = g3 ? g3[q] : HUGE_VAL, gv, gt;
+        if (p0 != HUGE_VAL && p3 != HUGE_VAL) {
+            double m1 = 0.5 * (p2 - p0), m2 = 0.5 * (p3 - p1);
+            gv = h00 * p1 + h10 * m1 + h01 * p2 + h11 * m2;
+            gt = d00 * p1 + d10 * m1 + d01 * p2 + d11 * m2;
+        } else {
+            gv = p1 + fr * (p2 - p1), gt = p2 - p1;
+        }
+        double overlap = lift - gv;
+        if (!(overlap > 0)) continue;
+        double ds = 0.5 * fabs(s[q + 1 < ntot ? q + 1 : q] - s[q > 0 ? q - 1 : q]);
+        double ca = steep_cos(dF[q]), kq = c * ds * ca * ca, fq = kq * overlap, gy = gt / f->dy;
+        uu += 0.5 * fq * overlap;
+        /* d gap / d(y, z, roll) = (gy, -vk, -r0 gy - vk u); the force is fq times it */
+        qy += fq * gy;
+        qz -= fq * vk[q];
+        qr -= fq * (r0 * gy + vk[q] * u[q]);
+    }
+    *Qy = qy, *Qz = qz, *Qroll = qr, *U = uu;
     return 0;
 }

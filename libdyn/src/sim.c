@@ -113,8 +113,9 @@ typedef struct {
  * replayed load sums to the same bits as a computed one). */
 typedef struct {
     int n;
-    double fy[SIM_MAX_ZONES], fz[SIM_MAX_ZONES], mx[SIM_MAX_ZONES], mz[SIM_MAX_ZONES], fx[SIM_MAX_ZONES],
-        tq[SIM_MAX_ZONES], fu[SIM_MAX_ZONES], fw[SIM_MAX_ZONES], mth[SIM_MAX_ZONES];
+#define WHEEL_LOAD_N (SIM_MAX_ZONES + 1) /* the zones and, with the strip law, its elastic load */
+    double fy[WHEEL_LOAD_N], fz[WHEEL_LOAD_N], mx[WHEEL_LOAD_N], mz[WHEEL_LOAD_N], fx[WHEEL_LOAD_N],
+        tq[WHEEL_LOAD_N], fu[WHEEL_LOAD_N], fw[WHEEL_LOAD_N], mth[WHEEL_LOAD_N];
 } wheel_load;
 
 /* A wheel's last contact load and every input it came from (the loop in eval reads nothing else
@@ -122,6 +123,8 @@ typedef struct {
  * a stale load): the columns of a finite-difference Jacobian that move other bodies meet them
  * unchanged and replay the load instead of the creep forces of every zone. */
 #define WHEEL_KEY_N 19
+
+#define STRIPS_MAX_STEP_M 1.0 /* the strip law's largest solver step, as travel [m] (dyn_sim_run) */
 typedef struct {
     const sim_table *tb;
     double key[WHEEL_KEY_N];
@@ -624,8 +627,8 @@ static int eval(dyn_sim *S, double t, const double *y, double *yd, sim_rec *R)
                  * yr and angle move at once when zones merge or split): Newton failed at steps of 1e-7 s
                  * (CV_TOO_MUCH_WORK in the R = 183 m case); the table path blends such jumps over 1 mm. */
                 double yl = yw - shift;
-                if (tb->field && !S->td->flex.enabled ? field_side_memo(S, i, sd, tb, yl, zw, rl, dzr, &zs)
-                              : sim_table_side(tb, sd, yl, &sdat)) {
+                const int on_field = tb->field && !S->td->flex.enabled;
+                if (on_field ? field_side_memo(S, i, sd, tb, yl, zw, rl, dzr, &zs) : sim_table_side(tb, sd, yl, &sdat)) {
                     /* the gap field is indexed by the shift of the wheel's lowest point, y - r0 roll: a
                      * Newton iterate with a wild roll leaves it as well as a real flange climb does */
                     snprintf(S->rhs_msg, sizeof S->rhs_msg,
@@ -637,6 +640,11 @@ static int eval(dyn_sim *S, double t, const double *y, double *yd, sim_rec *R)
                 }
                 dyn_wheel_sample *wsmp = ws_s ? &ws_s->w[sd] : NULL;
                 double Nbest = -1, Fwy = 0, Fwz = 0;
+                /* The strip law: the elastic load is the gradient of the wheel's strip energy (added
+                 * after the zones); each zone carries its share of it for its patch, creep forces and
+                 * damping, and adds only its damping and creep forces to the equations. */
+                const int strips = on_field && S->opt.normal_law == DYN_NORMAL_STRIPS;
+                const double c_strip = S->look.Estar / sqrt(2.0); /* Hertz for a circular patch (dyn/contact.h) */
                 for (int kp = 0; kp < zs->n; kp++) {
                     const sim_cpt *c = &zs->p[kp];
                     double dl = c->delta + sg * rth, cd = cos(dl), sdl = sin(dl);
@@ -647,14 +655,22 @@ static int eval(dyn_sim *S, double t, const double *y, double *yd, sim_rec *R)
                     if (!(Bc > S->opt.material.b_min_ratio * A)) Bc = S->opt.material.b_min_ratio * A;
                     double hm, hn, hr;
                     sim_hertz_shape(&S->look, A / Bc, &hm, &hn, &hr);
-                    double Q = sqrt(pen / (hr * (A + Bc)));
-                    double Nel = 4.0 / 3.0 * S->look.Estar * (A + Bc) * Q * Q * Q;
-                    double kN = 1.5 * Nel / pen;
+                    double Q, Nel;
+                    if (strips) { /* the patch that carries the zone's share (Hertz: N = 4/3 E* (A + B) Q^3) */
+                        Nel = c_strip * c->strip;
+                        if (!(Nel > 0)) continue;
+                        Q = cbrt(Nel / (4.0 / 3.0 * S->look.Estar * (A + Bc)));
+                    } else {
+                        Q = sqrt(pen / (hr * (A + Bc)));
+                        Nel = 4.0 / 3.0 * S->look.Estar * (A + Bc) * Q * Q * Q;
+                    }
+                    double kN = 1.5 * Nel / pen; /* dN/dpen of N ~ pen^1.5, Hertz's and the strips' */
                     /* approach rate: relative velocity of the wheel point along the rail's normal */
                     double over_d = zwd + rld * c->yc - (rwd + c->yr * rthd);
                     double pen_d = over_d * cd - (ywd - shift_d) * sdl;
                     double N = Nel + S->opt.contact_damping * kN * pen_d;
                     if (N < 0) N = 0;
+                    double Nn = strips ? N - Nel : N; /* what the zone adds along its normal */
                     double a = hm * Q, bb = hn * Q; /* (of the full patch; w only scales the loads) */
                     double Om = spin[sd];
                     double vx = V * (1 - k * (yw + c->yc)) - Om * c->r - yawd * c->yc;
@@ -673,8 +689,8 @@ static int eval(dyn_sim *S, double t, const double *y, double *yd, sim_rec *R)
                     } else {
                         memset(&cr, 0, sizeof cr);
                     }
-                    if (c->w < 1) N *= c->w, cr.Fx *= c->w, cr.Fy *= c->w;
-                    double Ft[3] = {cr.Fx, cr.Fy * cd + N * sdl, cr.Fy * sdl - N * cd};
+                    if (c->w < 1) N *= c->w, Nn *= c->w, cr.Fx *= c->w, cr.Fy *= c->w;
+                    double Ft[3] = {cr.Fx, cr.Fy * cd + Nn * sdl, cr.Fy * sdl - Nn * cd};
                     double fu = sg * (-Ft[1]), fw = -Ft[2];
                     int z = LD->n++;
                     LD->fy[z] = Ft[1], LD->fz[z] = Ft[2], LD->mx[z] = c->yc * Ft[2] - c->zc * Ft[1];
@@ -714,6 +730,18 @@ static int eval(dyn_sim *S, double t, const double *y, double *yd, sim_rec *R)
                             wsmp->xi = xi, wsmp->eta = eta, wsmp->phi = phi, wsmp->N_N = N, wsmp->mu = mu;
                         }
                     }
+                }
+                if (strips) {
+                    double Qy, Qz, Qr, U;
+                    if (dyn_gap_field_strips(tb->field, sd, yl, zw, rl, dzr, c_strip, &Qy, &Qz, &Qr, &U)) {
+                        snprintf(S->rhs_msg, sizeof S->rhs_msg, "wheelset %d %s wheel: %s", i, sd ? "right" : "left",
+                                 dyn_error_message());
+                        return 1;
+                    }
+                    int z = LD->n++;
+                    LD->fy[z] = Qy, LD->fz[z] = Qz, LD->mx[z] = Qr;
+                    LD->mz[z] = LD->tq[z] = LD->fx[z] = LD->fu[z] = LD->fw[z] = LD->mth[z] = 0;
+                    Fwy += Qy, Fwz += Qz;
                 }
                 if (wsmp) {
                     wsmp->Y_N = sg * (-Fwy);
@@ -1482,7 +1510,12 @@ int dyn_sim_run(dyn_sim *S, dyn_sim_callback cb, void *user)
      * of 3 kN from sample to sample, 8x the steps). CVODE's stability limit detection lowers the order
      * when it sees that happen. */
     CVodeSetStabLimDet(S->cv, SUNTRUE);
+    /* With the strip law the load is so smooth on tangent track that CVODE's steps grew to 25 s and
+     * passed over a whole 100 m curve (metro, 20 km/h): its steps are kept to STRIPS_MAX_STEP_M of
+     * travel unless the case sets h_max_s. (The zones' law, whose steps stay short, is left as it
+     * was: 1 m there moves every result in the last digits.) */
     if (S->opt.h_max_s > 0) CVodeSetMaxStep(S->cv, S->opt.h_max_s);
+    else if (S->opt.normal_law == DYN_NORMAL_STRIPS) CVodeSetMaxStep(S->cv, STRIPS_MAX_STEP_M * 1000.0 / S->V0);
     CVodeSetMaxNumSteps(S->cv, S->opt.max_steps > 0 ? S->opt.max_steps : 20000);
     if (S->opt.max_nonlin_iters > 0) CVodeSetMaxNonlinIters(S->cv, S->opt.max_nonlin_iters);
     if (S->opt.newton_conv_coef > 0) CVodeSetNonlinConvCoef(S->cv, S->opt.newton_conv_coef);

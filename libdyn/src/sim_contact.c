@@ -150,6 +150,7 @@ int sim_field_side(const sim_table *t, int side, double y, double zw, double rl,
         c->yw = g->y_wheel, c->yr = g->y_rail, c->zr = g->z_rail;
         c->A = g->A, c->B = g->B;
         c->w = z[k].weight;
+        c->strip = z[k].strip_mm2;
         out->geo[k] = *g;
     }
     return 0;

@@ -37,6 +37,7 @@ typedef struct {
     int ka, kb;       /* point index in each row */
     double f;
     double w;         /* weight: 1 for points present in both rows; (1-f) or f for a point of one row only */
+    double strip;     /* gap-field zones: the zone's share of the strip law's load over c [mm^2] */
 } sim_cpt;
 
 typedef struct {

@@ -17,7 +17,7 @@
 #                    max_steps (per output interval), newton_conv_coef (0.001..1, default 0.1)
 #   contact          creep_model (polach | fastsim | linear), fastsim_grid [nx, ny], E_MPa, nu, G_MPa,
 #                    flange_angle_deg (contact angle above which a patch counts as flange contact),
-#                    table_y_max_mm, table_step_mm, table_gap_max_mm, damping_s
+#                    table_y_max_mm, table_step_mm, table_gap_max_mm, damping_s, normal_law (zones | strips)
 #   friction         {mu, mu_flange}: overrides the track's defaults
 #   flexible_track   flexible-track block (keys as `flexible` in a track file); present = enabled
 #                    unless it says enabled: false

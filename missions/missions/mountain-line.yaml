@@ -29,7 +29,7 @@
 #   traffic           mgt_per_1000km: MGT the line's rails carry while the vehicle runs 1000 km
 #   limits            Sh_max_mm (36), Sd_min_mm (22), qR_min_mm (6.5) [UIC 510-2, 840 < D < 1000]
 #   dynamics          creep_model (polach | fastsim | linear), rtol (1e-6), atol_mm (1e-3), output_interval_m,
-#                     jacobian, newton_conv_coef (0.1)
+#                     jacobian, newton_conv_coef (0.1), normal_law (zones | strips)
 name: mountain-line
 vehicle: ../vehicles/coach.yaml
 wheel_profile: s1002

@@ -58,6 +58,11 @@ typedef enum {
     DYN_JAC_SPARSE = 2     /* the same quotients into the bodies' sparsity pattern, sparse LU (KLU) */
 } dyn_jacobian_mode;
 
+typedef enum {
+    DYN_NORMAL_ZONES = 0,  /* Hertz per gap-field zone, along the zone's normal */
+    DYN_NORMAL_STRIPS = 1  /* the strip law: one elastic energy per wheel, its gradient */
+} dyn_normal_law;
+
 typedef struct {
     double v_kmh;            /* initial (and, for DYN_SPEED_CONSTANT, constant) speed, > 0 */
     dyn_speed_mode speed_mode;
@@ -112,6 +117,11 @@ typedef struct {
     /* Polach creep model in the loop (dyn/creep.h): kA, kS reduction factors and falling friction
      * mu = mu0 [(1 - A) exp(-B w) + A]; defaults 1, 1, 1, 0 (Polach 1999, constant friction). */
     double polach_kA, polach_kS, polach_A, polach_B_s_per_mm;
+    /* Elastic normal contact on rigid track (docs/theory.md §8.2): each zone's Hertz load along its
+     * normal (DYN_NORMAL_ZONES, the default), or the strip law (DYN_NORMAL_STRIPS), the gradient of one
+     * elastic energy per wheel (dyn_gap_field_strips), whose zones keep the patches, the creep forces
+     * and the damping with their share of its load. Flexible track always uses the zones. */
+    dyn_normal_law normal_law;
 } dyn_sim_options;
 
 /* CVODE's own Newton convergence coefficient (the default): the strict test that the campaign's and
@@ -121,7 +131,8 @@ typedef struct {
 #define DYN_SIM_OPTIONS_INIT                                                                         \
     {20.0, DYN_SPEED_CONSTANT, __builtin_nan(""), __builtin_nan(""), 0.0, __builtin_nan(""), 0.1,   \
      1e-4, 1e-3, 0.0, 2, DYN_JAC_BAND_DQ, 20000, DYN_CONTACT_MATERIAL_INIT, DYN_CREEP_IN_LOOP_POLACH, \
-     6, 6, 14.0, 0.1, 3.0, 4e-4, {0, 0, 0, 0}, {0, 0, 0, 0}, 0.0, 1, 1, 9.81, __builtin_nan(""), 0, 0.1, NULL, 1.0, 1.0, 1.0, 0.0}
+     6, 6, 14.0, 0.1, 3.0, 4e-4, {0, 0, 0, 0}, {0, 0, 0, 0}, 0.0, 1, 1, 9.81, __builtin_nan(""), 0, 0.1, NULL, 1.0, 1.0, 1.0, 0.0, \
+     DYN_NORMAL_ZONES}
 
 /* One wheel at one output time. Forces on the RAIL, N: Y lateral positive toward the field side of that
  * rail (flange force on the outer rail is positive), Q vertical positive down. */
