@@ -5,6 +5,7 @@
 # The three runs must give the same history.csv bytes; a difference is reported as an error.
 #
 #   bash bench/bench_campaign.sh [BUILD_DIR] [DIST_KM]      (defaults: build, 5000)
+#   RAILWEAR_BENCH_MISSION=FILE runs another mission for the three runs (default missions/demo.yaml)
 #
 # Figures and the machine they were measured on go in docs/performance.md.
 set -euo pipefail
@@ -26,12 +27,13 @@ run() { # label outdir cmd...
   printf '%-28s %8s s  %4s steps\n' "$label" "$(cat "$work/$label.time")" "$steps"
 }
 
-echo "== mountain-line campaign to $dist km (9 cases per step)"
-run threads1 "$work/t1" "$rw" campaign "$root/missions/demo.yaml" --distance "$dist" --threads 1
-run threads2 "$work/t2" "$rw" campaign "$root/missions/demo.yaml" --distance "$dist" --threads 2
+mission=$(realpath "${RAILWEAR_BENCH_MISSION:-$root/missions/demo.yaml}")
+echo "== $(basename "$mission") campaign to $dist km (9 cases per step)"
+run threads1 "$work/t1" "$rw" campaign "$mission" --distance "$dist" --threads 1
+run threads2 "$work/t2" "$rw" campaign "$mission" --distance "$dist" --threads 2
 if [ -x "$rwmpi" ] && command -v mpirun >/dev/null; then
   run mpi2 "$work/m2" mpirun --allow-run-as-root --oversubscribe -np 2 "$rwmpi" campaign \
-    "$root/missions/demo.yaml" --distance "$dist" --threads 1
+    "$mission" --distance "$dist" --threads 1
 fi
 t1=$(cat "$work/threads1.time")
 python3 - "$work" <<'EOF'

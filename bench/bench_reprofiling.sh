@@ -6,6 +6,7 @@
 # nothing (speed is never a test assertion). Aim: <= 10 min on the 2-core machine.
 #
 #   bash bench/bench_reprofiling.sh [BUILD_DIR] [THREADS]      (defaults: build, 2)
+#   RAILWEAR_BENCH_MISSION=FILE runs another mission (e.g. missions/missions/mountain-line-strips.yaml)
 #
 # Figures and the machine they were measured on go in docs/performance.md.
 set -euo pipefail
@@ -16,8 +17,8 @@ rw=$build/railwear
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-printf 'include: %s\nname: bench-reprofiling\nstop_at_limit: true\n' \
-  "$root/missions/missions/mountain-line.yaml" >"$work/mission.yaml"
+mission=$(realpath "${RAILWEAR_BENCH_MISSION:-$root/missions/missions/mountain-line.yaml}")
+printf 'include: %s\nname: bench-reprofiling\nstop_at_limit: true\n' "$mission" >"$work/mission.yaml"
 /usr/bin/time -f "%e" -o "$work/time" "$rw" campaign "$work/mission.yaml" --distance 100000 \
   --threads "$threads" --out "$work/run" >"$work/log" 2>&1 ||
   { echo "bench_reprofiling: the campaign failed:"; cat "$work/log"

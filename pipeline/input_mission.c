@@ -178,7 +178,7 @@ static int read_dynamics(const rw_ynode *d, rw_mission *m)
     static const char *const keys[] = {"creep_model", "rtol", "atol_mm", "output_interval_m", "jacobian",
                                        "newton_conv_coef", "normal_law", NULL};
     static const char *const creep[] = {"polach", "fastsim", "linear", NULL};
-    static const char *const laws[] = {"zones", "strips", NULL}; /* dyn_normal_law order */
+    static const char *const laws[] = {"zones", "strips", NULL}; /* dyn_normal_law order; default strips */
     static const char *const jac[] = {"dense", "band", "sparse", NULL}; /* dyn_jacobian_mode order */
     int rc, c = (int)m->sim.creep, j = (int)m->sim.jacobian;
     if ((rc = rw_yexpect_map(d, "dynamics")) || (rc = rw_ymap_check_keys(d, keys))) return rc;
@@ -261,6 +261,11 @@ int rw_mission_load(rw_mission **out, const char *path)
      * with a 3x tighter ensemble within the run-to-run scatter; 1e-2 mm was 1.7x faster on the demo,
      * as accurate per case, but as an ensemble it lost 14 % more qR on the 1:40 variant than the
      * tighter one: bench/bench_tolerance.sh, docs/performance.md. */
+    /* Campaigns run on worn flanges, where the zones' normal loads are not conservative and bounced
+     * the wheelsets: with the strip law the five-member ensembles of docs/validation.md §10.1 agree
+     * within 1-2 % instead of 10-15 %, and the demo runs 1.5x faster (docs/performance.md, "The
+     * strip law"). Cases (railwear sim) keep the zones' law by default. */
+    m->sim.normal_law = DYN_NORMAL_STRIPS;
     m->path = path;
     m->incline_rad = atan(1.0 / 40.0), m->gauge_mm = 1435.0, m->mu = 0.36, m->mu_flange = 0.36;
     m->distance_km = 5000.0, m->stop_at_limit = 0, m->max_steps = 10000;

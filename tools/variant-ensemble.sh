@@ -9,7 +9,7 @@
 #   bash tools/variant-ensemble.sh [BUILD_DIR] [KM] [THREADS] [OUT_DIR]
 #   (defaults: build, 1500, 2, a temporary directory; RAILWEAR_ENSEMBLE_ATOLS="8e-4 1e-3 1.2e-3"
 #   sets the members, RAILWEAR_ENSEMBLE_MISSIONS="mountain-line mountain-line-1in40" the missions,
-#   the base first)
+#   the base first; RAILWEAR_NORMAL_LAW=strips runs them all with the strip law)
 #
 # Keeps the runs in OUT_DIR/<mission>/atol<value>/ when OUT_DIR is given; prints the table of
 # `python3 tools/campaign-table.py --at KM --ensemble ...`.

@@ -7,10 +7,13 @@
 #     their values (the issue's criterion);
 #   - convergence of the wear itself, over the wheels that wore more than 0.05 mm: the change from
 #     new (Sd, qR) of the two finer runs differs by at most 10 % of that change summed over those
-#     wheels (at most 25 % on any one), and the summed coarse-to-middle differences are larger than
-#     the middle-to-fine ones (the error falls as the step halves). Single wheels scatter by 5-15 %
-#     of their wear between runs that differ only in solver noise (docs/theory-wear.md), so the
-#     tight bounds are on sums, where that scatter averages out.
+#     wheels (at most 25 % on any one), and the shipped threshold's (0.3 mm) change differs from the
+#     finest run's by at most 10 % of that change summed (the step the missions use is accurate).
+#     With the zones' normal law single wheels scattered by 5-15 % of their wear between runs that
+#     differ only in solver noise (docs/theory-wear.md); with the strip law (the missions' default
+#     since 2026-12-24) the thresholds' results scatter by about 3 % per wheel with no trend (a 4th
+#     run at 0.0375 mm: docs/performance.md, "The strip law"), so the differences no longer fall
+#     with each halving and the check is on the coarse-to-fine sum instead.
 # Too slow under the sanitizers (about 40 dynamics steps); the normal stage runs it.
 set -u
 if grep -q __asan_init "$RAILWEAR" 2>/dev/null; then
@@ -42,7 +45,7 @@ for t in thr:
         print('FAIL: run at %s mm stopped at %s km' % (t, runs[t][-1]['distance_km'])); fail += 1
 first, last = runs['0.3'][0], {t: runs[t][-1] for t in thr}
 worst_rel, worst_chg = 0.0, 0.0
-coarse_sum, fine_sum, wear_sum = 0.0, 0.0, 0.0
+coarse_sum, fine_sum, coarse_fine_sum, wear_sum = 0.0, 0.0, 0.0, 0.0
 for k in first:
     if not k.endswith(('_Sh_mm', '_Sd_mm', '_qR_mm')):
         continue
@@ -61,6 +64,7 @@ for k in first:
         print('FAIL: %s change from new %.4f (0.15 mm) vs %.4f (0.075 mm): %.0f %%' % (k, change[1], change[2], 100 * chg)); fail += 1
     coarse_sum += abs(change[0] - change[1])
     fine_sum += abs(change[1] - change[2])
+    coarse_fine_sum += abs(change[0] - change[2])
     wear_sum += abs(change[2])
 print('largest difference: %.3f %% of the value; finer pair %.1f %% of the wear change' % (100 * worst_rel, 100 * worst_chg))
 print('summed differences of the wear: coarse-to-middle %.4f mm, middle-to-fine %.4f mm' % (coarse_sum, fine_sum))
@@ -69,7 +73,8 @@ if not wear_sum > 0:
 print('finer pair summed: %.1f %% of the summed wear (%.4f mm)' % (100 * fine_sum / wear_sum, wear_sum))
 if not fine_sum <= 0.10 * wear_sum:
     print('FAIL: the finer pair differs by more than 10 % of the summed wear'); fail += 1
-if not coarse_sum > fine_sum:
-    print('FAIL: the wear does not converge as the threshold halves'); fail += 1
+print('shipped threshold against the finest, summed: %.1f %% of the summed wear' % (100 * coarse_fine_sum / wear_sum))
+if not coarse_fine_sum <= 0.10 * wear_sum:
+    print('FAIL: the 0.3 mm threshold differs from the 0.075 mm one by more than 10 % of the summed wear'); fail += 1
 sys.exit(1 if fail else 0)
 PY
