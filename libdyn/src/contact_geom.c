@@ -1105,7 +1105,19 @@ int dyn_gap_field_strips(const dyn_gap_field *f, int side, double y, double z_ax
            h11 = fr * fr * (fr - 1);
     double d00 = 6 * fr * fr - 6 * fr, d10 = 3 * fr * fr - 4 * fr + 1, d01 = -d00, d11 = 3 * fr * fr - 2 * fr;
     double qy = 0, qz = 0, qr = 0, uu = 0;
+    const size_t nblk = f->nblk[side];
+    const double *bmin_1 = f->bmin[side] + k * nblk, *bmin_2 = bmin_1 + nblk;
     for (size_t q = w0; q < w1; q++) {
+        if (q % GAP_FIELD_BLOCK == 0) { /* a block whose every chord gap exceeds 0.05 mm (below) */
+            size_t blk = q / GAP_FIELD_BLOCK;
+            double low = fmin(bmin_1[blk], bmin_2[blk]);
+            double ul = f->bu_lo[side][blk] * roll, uh = f->bu_hi[side][blk] * roll;
+            double lift_max = fmax(0.0, dz - rail_dz + fmax(ul, uh)); /* vk <= 1 */
+            if (low - lift_max > 0.05) {
+                q += GAP_FIELD_BLOCK - 1;
+                continue;
+            }
+        }
         double p1 = g1[q], p2 = g2[q];
         if (p1 == HUGE_VAL || p2 == HUGE_VAL) continue;
         double lift = vk[q] * (dz + u[q] * roll - rail_dz);

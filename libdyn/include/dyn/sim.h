@@ -118,9 +118,10 @@ typedef struct {
      * mu = mu0 [(1 - A) exp(-B w) + A]; defaults 1, 1, 1, 0 (Polach 1999, constant friction). */
     double polach_kA, polach_kS, polach_A, polach_B_s_per_mm;
     /* Elastic normal contact on rigid track (docs/theory.md §8.2): each zone's Hertz load along its
-     * normal (DYN_NORMAL_ZONES, the default), or the strip law (DYN_NORMAL_STRIPS), the gradient of one
-     * elastic energy per wheel (dyn_gap_field_strips), whose zones keep the patches, the creep forces
-     * and the damping with their share of its load. Flexible track always uses the zones. */
+     * normal (DYN_NORMAL_ZONES, the default here and for cases), or the strip law (DYN_NORMAL_STRIPS,
+     * the missions' default), the gradient of one elastic energy per wheel (dyn_gap_field_strips),
+     * whose zones keep the patches, the creep forces and the damping with their share of its load.
+     * Flexible track always uses the zones. */
     dyn_normal_law normal_law;
 } dyn_sim_options;
 
