@@ -25,6 +25,7 @@
 #include "dyn/profile_io.h"
 #include "dyn/wheel_contact.h"
 #include "test_profile_util.h"
+#include "test_worn_field.h"
 #include "testing.h"
 
 #include <stdlib.h>
@@ -101,14 +102,10 @@ static int strip_path_work(const dyn_gap_field *f, int side, double roll, const 
 /* The worn wheel: closed squares must take no work, an open path the fall of U. */
 static void test_strips_worn(void)
 {
-    dyn_profile *w = NULL, *r = NULL;
-    dyn_contact_geom *g = NULL;
-    dyn_gap_field *f = NULL;
-    CHECK_OK(dyn_profile_read(&w, RW_SOURCE_DIR "/tests/data/worn/demo-4467km-ws3-left.prw.gz", DYN_PROFILE_WHEEL));
-    CHECK_OK(dyn_profile_builtin(&r, "60e1", 0.1, atan(1.0 / 20.0)));
-    dyn_track_geom tg = DYN_TRACK_GEOM_INIT;
-    if (w && r) CHECK_OK(dyn_contact_geom_create(&g, w, w, r, r, &tg));
-    if (g) CHECK_OK(dyn_gap_field_create(&f, g, 14.0, 0.02));
+    worn_field wf;
+    worn_field_open(&wf);
+    dyn_contact_geom *g = wf.g;
+    dyn_gap_field *f = wf.f;
     const double y = -8.66, side_mm = 0.04;
     dyn_wheelset_pose pose;
     dyn_contact_side sides[2];
@@ -144,10 +141,7 @@ static void test_strips_worn(void)
         double Fn = hypot(sy, sz), Fz_share = hypot(zy, zz);
         CHECK_MSG(fabs(Fz_share - Fn) < 0.02 * Fn, "zones' shares %.0f N against the strips' %.0f N", Fz_share, Fn);
     }
-    dyn_gap_field_free(f);
-    dyn_contact_geom_free(g);
-    dyn_profile_free(w);
-    dyn_profile_free(r);
+    worn_field_close(&wf);
 }
 
 static double flat_tread(double S) { (void)S; return 0.0; }

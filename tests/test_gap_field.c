@@ -28,6 +28,7 @@
 #include "dyn/profile_builtin.h"
 #include "dyn/profile_io.h"
 #include "test_profile_util.h"
+#include "test_worn_field.h"
 #include "testing.h"
 
 #include <stdlib.h>
@@ -338,14 +339,11 @@ done:
  * worn step's time goes"). */
 static void test_wall_zone_rail_point(void)
 {
-    dyn_profile *w = NULL, *r = NULL;
-    dyn_contact_geom *g = NULL;
-    dyn_gap_field *f = NULL;
-    CHECK_OK(dyn_profile_read(&w, RW_SOURCE_DIR "/tests/data/worn/demo-4467km-ws3-left.prw.gz", DYN_PROFILE_WHEEL));
-    CHECK_OK(dyn_profile_builtin(&r, "60e1", 0.1, atan(1.0 / 20.0)));
-    dyn_track_geom tg = DYN_TRACK_GEOM_INIT;
-    if (w && r) CHECK_OK(dyn_contact_geom_create(&g, w, w, r, r, &tg));
-    if (g) CHECK_OK(dyn_gap_field_create(&f, g, 14.0, 0.02));
+    worn_field wf;
+    worn_field_open(&wf);
+    dyn_profile *r = wf.r;
+    dyn_contact_geom *g = wf.g;
+    dyn_gap_field *f = wf.f;
     dyn_wheelset_pose pose;
     dyn_contact_side sides[2];
     const double y = -8.66;
@@ -367,9 +365,7 @@ static void test_wall_zone_rail_point(void)
     printf("worn flange wall beside the gauge face: %d zones, %d without a rail point\n", n_zones, n_bad);
     CHECK(n_zones > 0);
     CHECK_MSG(n_bad == 0, "%d of %d zones without a finite rail point on the rail", n_bad, n_zones);
-    dyn_gap_field_free(f);
-    dyn_contact_geom_free(g);
-    dyn_profile_free(w), dyn_profile_free(r);
+    worn_field_close(&wf);
 }
 
 int main(void)

@@ -929,22 +929,36 @@ static int heavier_segment(const void *a, const void *b)
     return x->lo < y->lo ? -1 : x->lo > y->lo ? 1 : (x->hi < y->hi ? -1 : x->hi > y->hi);
 }
 
-int dyn_gap_field_zones(const dyn_gap_field *f, int side, double y, double z_axle, double roll, double rail_dz,
-                        double eps, double prom_mm, dyn_gap_zone *zones, int max_zones, int *n_zones)
+/* The pose's place in the gap field: row k and the fraction fr toward row k + 1 of the lateral shift
+ * of the wheel's lowest point (y - r0 roll), the axle's drop dz from the level pose, and the window
+ * [w0, w1) of samples that can touch in either row; DYN_EINVAL outside the field. */
+static int field_window(const dyn_gap_field *f, int side, double y, double z_axle, double roll, size_t *k_out,
+                        double *fr, double *dz, size_t *w0_out, size_t *w1_out)
 {
-    const dyn_contact_geom *g = f->g;
-    *n_zones = 0;
-    double r0 = g->track.r0_mm, ye = y - r0 * roll;
+    double r0 = f->g->track.r0_mm, ye = y - r0 * roll;
     double t = (ye - f->y0) / f->dy;
     if (!(t >= 0) || t > (double)(f->ny - 1))
         return dyn_error_set(DYN_EINVAL, NULL, 0, "lateral shift %.2f mm outside the gap field (+-%.1f mm)", ye, -f->y0);
     size_t k = (size_t)t;
     if (k >= f->ny - 1) k = f->ny - 2;
-    double fr = t - (double)k, dz = z_axle + r0;
-    size_t ntot = f->ns[side];
+    *fr = t - (double)k, *dz = z_axle + r0;
     size_t w0 = f->win[side][2 * k], w1 = f->win[side][2 * k + 3];
     if (f->win[side][2 * k + 2] < w0) w0 = f->win[side][2 * k + 2];
     if (f->win[side][2 * k + 1] > w1) w1 = f->win[side][2 * k + 1];
+    *k_out = k, *w0_out = w0, *w1_out = w1;
+    return 0;
+}
+
+int dyn_gap_field_zones(const dyn_gap_field *f, int side, double y, double z_axle, double roll, double rail_dz,
+                        double eps, double prom_mm, dyn_gap_zone *zones, int max_zones, int *n_zones)
+{
+    const dyn_contact_geom *g = f->g;
+    *n_zones = 0;
+    size_t k, w0, w1;
+    double fr, dz;
+    int rc0 = field_window(f, side, y, z_axle, roll, &k, &fr, &dz, &w0, &w1);
+    if (rc0) return rc0;
+    size_t ntot = f->ns[side];
     size_t n = w1 - w0; /* work on the window of the two rows only */
     const double *a = f->g0[side] + k * ntot + w0, *b = a + ntot, *u = f->u[side] + w0, *vk = f->vk[side] + w0;
     const double *s_w = g->ws[side].s + w0, *dF = g->ws[side].dF + w0;
@@ -1086,17 +1100,12 @@ int dyn_gap_field_strips(const dyn_gap_field *f, int side, double y, double z_ax
 {
     const dyn_contact_geom *g = f->g;
     *Qy = *Qz = *Qroll = *U = 0;
-    double r0 = g->track.r0_mm, ye = y - r0 * roll;
-    double t = (ye - f->y0) / f->dy;
-    if (!(t >= 0) || t > (double)(f->ny - 1))
-        return dyn_error_set(DYN_EINVAL, NULL, 0, "lateral shift %.2f mm outside the gap field (+-%.1f mm)", ye, -f->y0);
-    size_t k = (size_t)t;
-    if (k >= f->ny - 1) k = f->ny - 2;
-    double fr = t - (double)k, dz = z_axle + r0;
+    size_t k, w0, w1;
+    double fr, dz;
+    int rc0 = field_window(f, side, y, z_axle, roll, &k, &fr, &dz, &w0, &w1);
+    if (rc0) return rc0;
+    double r0 = g->track.r0_mm;
     size_t ntot = f->ns[side];
-    size_t w0 = f->win[side][2 * k], w1 = f->win[side][2 * k + 3];
-    if (f->win[side][2 * k + 2] < w0) w0 = f->win[side][2 * k + 2];
-    if (f->win[side][2 * k + 1] > w1) w1 = f->win[side][2 * k + 1];
     const double *g1 = f->g0[side] + k * ntot, *g2 = g1 + ntot;
     const double *g0 = k > 0 ? g1 - ntot : NULL, *g3 = k + 2 < f->ny ? g2 + ntot : NULL;
     const double *u = f->u[side], *vk = f->vk[side], *s = g->ws[side].s, *dF = g->ws[side].dF;
