@@ -263,7 +263,7 @@ int rw_mission_load(rw_mission **out, const char *path)
      * tighter one: bench/bench_tolerance.sh, docs/performance.md. */
     /* Campaigns run on worn flanges, where the zones' normal loads are not conservative and bounced
      * the wheelsets: with the strip law the five-member ensembles of docs/validation.md §10.1 agree
-     * within 1-2 % instead of 10-15 %, and the demo runs 1.5x faster (docs/performance.md, "The
+     * within 0.4-4.5 % instead of 9-39 %, and the demo runs 1.5x faster (docs/performance.md, "The
      * strip law"). Cases (railwear sim) keep the zones' law by default. */
     m->sim.normal_law = DYN_NORMAL_STRIPS;
     m->path = path;
