@@ -11,6 +11,5 @@ set -euo pipefail
     printf 'include: %s\n' "$1"
     [ -n "${4:-}" ] && printf 'name: %s\n' "$4"
     printf 'dynamics:\n  creep_model: polach\n  output_interval_m: 0.5\n  atol_mm: %s\n' "$2"
-    [ -n "${RAILWEAR_NORMAL_LAW:-}" ] && printf '  normal_law: %s\n' "$RAILWEAR_NORMAL_LAW"
-    true
+    if [ -n "${RAILWEAR_NORMAL_LAW:-}" ]; then printf '  normal_law: %s\n' "$RAILWEAR_NORMAL_LAW"; fi
 } >"$3"

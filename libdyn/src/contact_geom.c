@@ -638,6 +638,8 @@ struct dyn_gap_field {
     double *u[2];  /* signed lateral arm of each wheel sample, mm */
     double *vk[2]; /* response of each sample's stored gap to the pose's vertical terms: 1, or on a
                     * steep sample cos a / cos a_c (its normal gap moves by cos a per mm) */
+    double *ds[2]; /* arc length each sample stands for (half the distance of its neighbours), the
+                    * strip law's strip width (emit_zone, dyn_gap_field_strips) */
     /* Blocks of GAP_FIELD_BLOCK samples, so that dyn_gap_field_zones can skip those that cannot
      * touch: each row's smallest stored gap in the block, and the block's range of arms u. */
     size_t nblk[2];
@@ -709,6 +711,14 @@ static void steep_gaps(const dyn_contact_geom *g, const ws_frame *f, const rail_
     }
 }
 
+/* The largest vertical term a sample of block blk can see at the pose (before its vk <= 1): with a
+ * stored gap above it (and above 0) no sample of the block overlaps. */
+static double block_lift(const dyn_gap_field *f, int side, size_t blk, double dz, double roll, double rail_dz)
+{
+    double ul = f->bu_lo[side][blk] * roll, uh = f->bu_hi[side][blk] * roll;
+    return dz - rail_dz + (ul > uh ? ul : uh);
+}
+
 /* Smallest and largest of v[i] over block b of GAP_FIELD_BLOCK samples (of n). */
 static void block_range(const double *v, size_t n, size_t b, double *lo, double *hi)
 {
@@ -732,12 +742,13 @@ int dyn_gap_field_create(dyn_gap_field **out, const dyn_contact_geom *g, double 
         f->g0[side] = malloc(f->ny * w->n * sizeof(double));
         f->u[side] = malloc(w->n * sizeof(double));
         f->vk[side] = malloc(w->n * sizeof(double));
+        f->ds[side] = malloc(w->n * sizeof(double));
         f->win[side] = malloc(2 * f->ny * sizeof(size_t));
         size_t nb = f->nblk[side] = (w->n + GAP_FIELD_BLOCK - 1) / GAP_FIELD_BLOCK;
         f->bmin[side] = malloc(f->ny * (nb ? nb : 1) * sizeof(double));
         f->bu_lo[side] = malloc((nb ? nb : 1) * sizeof(double));
         f->bu_hi[side] = malloc((nb ? nb : 1) * sizeof(double));
-        if (!f->g0[side] || !f->u[side] || !f->vk[side] || !f->win[side] || !f->bmin[side] || !f->bu_lo[side] ||
+        if (!f->g0[side] || !f->u[side] || !f->vk[side] || !f->ds[side] || !f->win[side] || !f->bmin[side] || !f->bu_lo[side] ||
             !f->bu_hi[side]) {
             rc = dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
             break;
@@ -747,6 +758,7 @@ int dyn_gap_field_create(dyn_gap_field **out, const dyn_contact_geom *g, double 
             double df = w->dF[i];
             f->u[side][i] = sgn * (0.5 * g->track.b2b_mm - g->track.flange_back_y_mm + w->S[i]);
             f->vk[side][i] = is_steep(df) ? cos_of_slope(df) / steep_cos(df) : 1.0;
+            f->ds[side][i] = 0.5 * fabs(w->s[i + 1 < w->n ? i + 1 : i] - w->s[i > 0 ? i - 1 : i]);
         }
         for (size_t b = 0; b < nb; b++) block_range(f->u[side], w->n, b, &f->bu_lo[side][b], &f->bu_hi[side][b]);
         for (size_t k = 0; k < f->ny; k++) {
@@ -784,7 +796,7 @@ void dyn_gap_field_free(dyn_gap_field *f)
 {
     if (!f) return;
     for (int s = 0; s < 2; s++) {
-        free(f->g0[s]), free(f->u[s]), free(f->vk[s]), free(f->win[s]);
+        free(f->g0[s]), free(f->u[s]), free(f->vk[s]), free(f->ds[s]), free(f->win[s]);
         free(f->bmin[s]), free(f->bu_lo[s]), free(f->bu_hi[s]);
     }
     free(f);
@@ -796,7 +808,7 @@ typedef struct {
     const dyn_contact_geom *g;
     int side;
     double eps;
-    const double *gap, *s_w, *dF; /* the window's gaps and wheel samples' arc length, slope */
+    const double *gap, *s_w, *dF, *ds_w; /* the window's gaps and wheel samples' arc length, slope, width */
     const size_t *iv_w;           /* and their spline intervals */
     size_t n;
     ws_frame fm;
@@ -870,11 +882,8 @@ static void emit_zone(const zone_ctx *c, size_t lo, size_t hi, double w, dyn_gap
     /* the zone's share of the strip law's load (dyn_gap_field_strips, here on the rows' linear
      * interpolation): every overlapping sample, its arc length times its normal approach */
     double strip = 0;
-    for (size_t q = lo; q <= hi; q++) {
-        if (!(gap[q] < 0)) continue;
-        size_t qa = q > 0 ? q - 1 : q, qb = q + 1 < c->n ? q + 1 : q;
-        strip += 0.5 * fabs(s_w[qb] - s_w[qa]) * steep_cos(c->dF[q]) * -gap[q];
-    }
+    for (size_t q = lo; q <= hi; q++)
+        if (gap[q] < 0) strip += c->ds_w[q] * steep_cos(c->dF[q]) * -gap[q];
     dyn_gap_zone *z = &zones[(*n_zones)++];
     z->strip_mm2 = strip;
     spline_hints h = {c->iv_w[deep], SIZE_MAX};
@@ -982,8 +991,7 @@ int dyn_gap_field_zones(const dyn_gap_field *f, int side, double y, double z_axl
         size_t blk = (w0 + i) / GAP_FIELD_BLOCK, end = (blk + 1) * GAP_FIELD_BLOCK - w0;
         if (end > n) end = n;
         double ma = bmin_a[blk], mb = bmin_b[blk], low = ma < mb ? ma : mb;
-        double ul = f->bu_lo[side][blk] * roll, uh = f->bu_hi[side][blk] * roll;
-        double lift = dz - rail_dz + (ul > uh ? ul : uh);
+        double lift = block_lift(f, side, blk, dz, roll, rail_dz);
         int skip = clear[blk - b0] = end - i > 2 && low - (lift > 0 ? lift : 0.0) > 1e-9;
         for (size_t q = i; q < end; q += skip ? end - i - 1 : 1) {
             double ga = a[q], gb = b[q];
@@ -993,7 +1001,8 @@ int dyn_gap_field_zones(const dyn_gap_field *f, int side, double y, double z_axl
         i = end;
     }
     /* runs of overlap, each split at its interior local maxima into basins */
-    zone_ctx zc = {.g = g, .side = side, .eps = eps, .gap = gap, .s_w = s_w, .dF = dF, .iv_w = g->ws[side].iv + w0,
+    zone_ctx zc = {.g = g, .side = side, .eps = eps, .gap = gap, .s_w = s_w, .dF = dF, .ds_w = f->ds[side] + w0,
+                   .iv_w = g->ws[side].iv + w0,
                    .n = n, .m = make_rail_map(g, side)};
     dyn_wheelset_pose pose = {y, z_axle, roll, 0.0};
     make_frame(&pose, &zc.fm);
@@ -1108,7 +1117,7 @@ int dyn_gap_field_strips(const dyn_gap_field *f, int side, double y, double z_ax
     size_t ntot = f->ns[side];
     const double *g1 = f->g0[side] + k * ntot, *g2 = g1 + ntot;
     const double *g0 = k > 0 ? g1 - ntot : NULL, *g3 = k + 2 < f->ny ? g2 + ntot : NULL;
-    const double *u = f->u[side], *vk = f->vk[side], *s = g->ws[side].s, *dF = g->ws[side].dF;
+    const double *u = f->u[side], *vk = f->vk[side], *dF = g->ws[side].dF;
     /* Hermite basis and its derivative in fr */
     double h00 = (1 + 2 * fr) * (1 - fr) * (1 - fr), h10 = fr * (1 - fr) * (1 - fr), h01 = fr * fr * (3 - 2 * fr),
            h11 = fr * fr * (fr - 1);
@@ -1119,10 +1128,8 @@ int dyn_gap_field_strips(const dyn_gap_field *f, int side, double y, double z_ax
     for (size_t q = w0; q < w1; q++) {
         if (q % GAP_FIELD_BLOCK == 0) { /* a block whose every chord gap exceeds 0.05 mm (below) */
             size_t blk = q / GAP_FIELD_BLOCK;
-            double low = fmin(bmin_1[blk], bmin_2[blk]);
-            double ul = f->bu_lo[side][blk] * roll, uh = f->bu_hi[side][blk] * roll;
-            double lift_max = fmax(0.0, dz - rail_dz + fmax(ul, uh)); /* vk <= 1 */
-            if (low - lift_max > 0.05) {
+            double low = fmin(bmin_1[blk], bmin_2[blk]), lift = block_lift(f, side, blk, dz, roll, rail_dz);
+            if (low - (lift > 0 ? lift : 0.0) > 0.05) {
                 q += GAP_FIELD_BLOCK - 1;
                 continue;
             }
@@ -1142,8 +1149,7 @@ int dyn_gap_field_strips(const dyn_gap_field *f, int side, double y, double z_ax
         }
         double overlap = lift - gv;
         if (!(overlap > 0)) continue;
-        double ds = 0.5 * fabs(s[q + 1 < ntot ? q + 1 : q] - s[q > 0 ? q - 1 : q]);
-        double ca = steep_cos(dF[q]), kq = c * ds * ca * ca, fq = kq * overlap, gy = gt / f->dy;
+        double ca = steep_cos(dF[q]), kq = c * f->ds[side][q] * ca * ca, fq = kq * overlap, gy = gt / f->dy;
         uu += 0.5 * fq * overlap;
         /* d gap / d(y, z, roll) = (gy, -vk, -r0 gy - vk u); the force is fq times it */
         qy += fq * gy;
