@@ -41,7 +41,8 @@ typedef struct {
     dyn_profile *rail[RW_CKPT_MAX_RAILS];
 } profiles_t;
 
-enum { STAT_STEPS, STAT_RHS, STAT_JAC_RHS, STAT_SIM_S, STAT_WALL_S, CASE_NSTATS };
+/* (STAT_WALL_S: the dynamics; STAT_CASE_S: the whole case with its wear, the queue's cost) */
+enum { STAT_STEPS, STAT_RHS, STAT_JAC_RHS, STAT_SIM_S, STAT_WALL_S, STAT_CASE_S, CASE_NSTATS };
 
 /* Wear of one case on the current profiles (grids of the current profiles). */
 typedef struct {
@@ -433,7 +434,9 @@ static int run_step_cases(const rw_mission *m, const rw_campaign_opts *o, rw_cas
 #pragma omp parallel num_threads(o->threads)
         for (int i; (i = rw_case_queue_next(queue)) >= 0;) {
             double fault = o->fault_step == step && o->fault_case == i ? o->fault_s_m : NAN;
+            double t0 = now_s();
             run_case(m, &m->cases[i], pr, law, tables, fault, &res[i]);
+            res[i].stats[STAT_CASE_S] = now_s() - t0;
         }
         rc = rw_case_queue_end(queue, owner);
     }
@@ -467,7 +470,9 @@ static int run_step_cases(const rw_mission *m, const rw_campaign_opts *o, rw_cas
     if (rc) return rc;
     for (int i = 0; i < n; i++)
         if (res[i].rc) return dyn_error_set(res[i].rc, NULL, 0, "%s", res[i].msg);
-    return 0;
+    double cost[RW_MAX_CASES];
+    for (int i = 0; i < n; i++) cost[i] = res[i].stats[STAT_CASE_S];
+    return rw_case_queue_set_cost(queue, n, cost);
 }
 
 /* The wear-rate distributions of a step by curve class, as the cases produced them (before the

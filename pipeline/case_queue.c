@@ -3,6 +3,7 @@
 
 #include "dyn/error.h"
 
+#include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
 
@@ -17,6 +18,9 @@ struct rw_case_queue {
     int64_t next;      /* without MPI: the next ticket */
     int64_t fetched;   /* with MPI: tickets this rank drew in the step (one past the end per thread) */
     unsigned char *mine; /* [n]: this rank ran the case */
+    int *order;          /* [n]: the case of each ticket of the step, dearest first */
+    double *cost;        /* [ncost]: each case's cost in the last step (rw_case_queue_set_cost) */
+    int ncost;
 #ifdef RW_HAVE_MPI
     MPI_Win win;       /* one int64_t counter on rank 0 */
     int64_t *counter;
@@ -47,10 +51,20 @@ int rw_case_queue_create(rw_case_queue **q, int mpi_rank, int mpi_size)
 
 int rw_case_queue_begin(rw_case_queue *q, int n_cases)
 {
-    free(q->mine);
+    free(q->mine), free(q->order);
     q->mine = calloc((size_t)n_cases + 1, 1);
-    if (!q->mine) return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
+    q->order = malloc(((size_t)n_cases + 1) * sizeof *q->order);
+    if (!q->mine || !q->order) return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
     q->n = n_cases;
+    /* Dearest first by the last step's costs (case order without them): the step's last case to start
+     * is then a cheap one, so the threads and ranks finish it nearly together. Every rank has the same
+     * costs (campaign.c sends each case's statistics to all), so all draw in the same order. */
+    for (int i = 0; i < n_cases; i++) {
+        int j = i;
+        double ci = q->ncost == n_cases ? q->cost[i] : 0.0;
+        for (; j > 0 && q->ncost == n_cases && q->cost[q->order[j - 1]] < ci; j--) q->order[j] = q->order[j - 1];
+        q->order[j] = i;
+    }
     q->fetched = 0;
     if (q->size == 1) q->base = q->next = 0;
     return 0;
@@ -77,8 +91,9 @@ int rw_case_queue_next(rw_case_queue *q)
     }
     int64_t i = t - q->base;
     if (i < 0 || i >= q->n) return -1;
-    q->mine[i] = 1; /* each ticket is drawn once: no other thread writes this cell */
-    return (int)i;
+    int c = q->order[i];
+    q->mine[c] = 1; /* each ticket is drawn once: no other thread writes this cell */
+    return c;
 }
 
 int rw_case_queue_end(rw_case_queue *q, int *owner)
@@ -99,6 +114,15 @@ int rw_case_queue_end(rw_case_queue *q, int *owner)
     return 0;
 }
 
+int rw_case_queue_set_cost(rw_case_queue *q, int n_cases, const double *cost)
+{
+    double *c = realloc(q->cost, ((size_t)n_cases + 1) * sizeof *c);
+    if (!c) return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
+    for (int i = 0; i < n_cases; i++) c[i] = isfinite(cost[i]) ? cost[i] : 0.0;
+    q->cost = c, q->ncost = n_cases;
+    return 0;
+}
+
 void rw_case_queue_free(rw_case_queue *q)
 {
     if (!q) return;
@@ -108,6 +132,6 @@ void rw_case_queue_free(rw_case_queue *q)
         MPI_Win_free(&q->win);
     }
 #endif
-    free(q->mine);
+    free(q->mine), free(q->order), free(q->cost);
     free(q);
 }
