@@ -638,9 +638,8 @@ struct dyn_gap_field {
     double *u[2];  /* signed lateral arm of each wheel sample, mm */
     double *vk[2]; /* response of each sample's stored gap to the pose's vertical terms: 1, or on a
                     * steep sample cos a / cos a_c (its normal gap moves by cos a per mm) */
-    double *ds[2]; /* the strip law's strip width (emit_zone, dyn_gap_field_strips): the arc length
-                    * each sample stands for (half the distance of its neighbours) times its
-                    * stiffness factor strip_factor() */
+    double *ds[2]; /* arc length each sample stands for (half the distance of its neighbours), the
+                    * strip law's strip width (emit_zone, dyn_gap_field_strips) */
     /* Blocks of GAP_FIELD_BLOCK samples, so that dyn_gap_field_zones can skip those that cannot
      * touch: each row's smallest stored gap in the block, and the block's range of arms u. */
     size_t nblk[2];
@@ -720,21 +719,6 @@ static double block_lift(const dyn_gap_field *f, int side, size_t blk, double dz
     return dz - rail_dz + (ul > uh ? ul : uh);
 }
 
-/* The strip law's stiffness factor of a steep wheel sample (a worn flange wall) at radius r0 + F and
- * slope dF (docs/theory.md §8.2): (A_ref / A)^(1/4), A = cos a_c / (2 (r0 + F)) the longitudinal
- * relative curvature of a contact there (a_c capped as steep_cos), A_ref = 1 / (2 r0) the nominal
- * tread's. Hertz's load at a given approach goes as (A B)^(-1/4); a row of strips without the factor
- * gives B^(-1/2) only, as if A were B, so on a wall (A about 1/12 of the tread's) the strips were
- * 1.9x too soft: the wheelset pressed 0.08 mm further into the wall than with the zones' Hertz
- * patches, lifted off its treads and bounced (docs/performance.md, "The wall case"). 1.40-1.86 on
- * steep samples; 1 below STEEP_DEG, where the same factor (1.0-1.4 on the flange root) moved the
- * 0.3 mm wear step 11 % away from the 0.075 mm one (tests/cli/campaign_convergence.sh, bound 10 %).
- * Fixed per sample, so the load stays a gradient. */
-static double strip_factor(double r0, double F, double dF)
-{
-    return is_steep(dF) ? sqrt(sqrt((r0 + F) / (r0 * steep_cos(dF)))) : 1.0;
-}
-
 /* Smallest and largest of v[i] over block b of GAP_FIELD_BLOCK samples (of n). */
 static void block_range(const double *v, size_t n, size_t b, double *lo, double *hi)
 {
@@ -774,8 +758,7 @@ int dyn_gap_field_create(dyn_gap_field **out, const dyn_contact_geom *g, double 
             double df = w->dF[i];
             f->u[side][i] = sgn * (0.5 * g->track.b2b_mm - g->track.flange_back_y_mm + w->S[i]);
             f->vk[side][i] = is_steep(df) ? cos_of_slope(df) / steep_cos(df) : 1.0;
-            f->ds[side][i] = 0.5 * fabs(w->s[i + 1 < w->n ? i + 1 : i] - w->s[i > 0 ? i - 1 : i]) *
-                             strip_factor(g->track.r0_mm, w->F[i], df);
+            f->ds[side][i] = 0.5 * fabs(w->s[i + 1 < w->n ? i + 1 : i] - w->s[i > 0 ? i - 1 : i]);
         }
         for (size_t b = 0; b < nb; b++) block_range(f->u[side], w->n, b, &f->bu_lo[side][b], &f->bu_hi[side][b]);
         for (size_t k = 0; k < f->ny; k++) {

@@ -133,9 +133,8 @@ typedef struct {
                             * the normal approach (a steep deepest sample: the normal gap's) */
     double weight;         /* 0..1, see above */
     double strip_mm2;      /* the zone's share of the strip law's load (dyn_gap_field_strips) divided by
-                            * its stiffness c: sum over the zone's overlapping samples of ds (with
-                            * its stiffness factor) cos a_c x overlap [mm^2]; the zone carries
-                            * weight x c x strip_mm2 [N] */
+                            * its stiffness c: sum over the zone's overlapping samples of ds cos a_c x
+                            * overlap [mm^2]; the zone carries weight x c x strip_mm2 [N] */
 } dyn_gap_zone;
 
 int dyn_gap_field_create(dyn_gap_field **out, const dyn_contact_geom *g, double y_max_mm, double dy_mm);
@@ -157,10 +156,9 @@ int dyn_gap_field_zones(const dyn_gap_field *f, int side, double y_mm, double z_
 /* The strip law (docs/theory.md §8.2): the wheel's elastic normal contact as an energy, one linear
  * elastic strip per wheel sample, U = sum_q 1/2 c ds_q delta_q^2 with delta_q the sample's normal
  * approach (from its gap, the field's rows joined by cubic Hermite interpolation so that the forces
- * are continuous in the pose) and ds_q its arc length, on a steep sample (a worn flange wall) times
- * (A_ref / A_q)^(1/4), its longitudinal curvature against the nominal tread's (Hertz's (A B)^(-1/4)). c [N/mm^2] per mm of
- * strip width and mm of approach; with c = E* / sqrt(2) a parabolic gap B s^2 - delta on the nominal
- * tread carries (4/3) c delta^1.5 / sqrt(B), Hertz's load for a circular patch (B = A). Returns the generalised forces on the wheelset,
+ * are continuous in the pose) and ds_q its arc length. c [N/mm^2] per mm of strip width and mm of
+ * approach; with c = E* / sqrt(2) a parabolic gap B s^2 - delta carries (4/3) c delta^1.5 / sqrt(B),
+ * Hertz's load for a circular patch (B = A). Returns the generalised forces on the wheelset,
  * Qy = -dU/dy [N], Qz = -dU/dz_axle [N] (z down), Qroll = -dU/droll [N mm], and U [N mm]. Being a
  * gradient, the load does no work around a closed path of the pose (tests/test_gap_conservative.c).
  * DYN_EINVAL if y is outside the field. */
