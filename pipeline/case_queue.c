@@ -59,10 +59,10 @@ int rw_case_queue_begin(rw_case_queue *q, int n_cases)
     /* Dearest first by the last step's costs (case order without them): the step's last case to start
      * is then a cheap one, so the threads and ranks finish it nearly together. Every rank has the same
      * costs (campaign.c sends each case's statistics to all), so all draw in the same order. */
-    for (int i = 0; i < n_cases; i++) {
+    const int by_cost = q->ncost == n_cases;
+    for (int i = 0; i < n_cases; i++) { /* (insertion sort: stable, ties in case order) */
         int j = i;
-        double ci = q->ncost == n_cases ? q->cost[i] : 0.0;
-        for (; j > 0 && q->ncost == n_cases && q->cost[q->order[j - 1]] < ci; j--) q->order[j] = q->order[j - 1];
+        for (; by_cost && j > 0 && q->cost[q->order[j - 1]] < q->cost[i]; j--) q->order[j] = q->order[j - 1];
         q->order[j] = i;
     }
     q->fetched = 0;
