@@ -9,6 +9,7 @@
 #include "testing.h"
 
 #include <stdlib.h>
+#include <string.h>
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -250,6 +251,22 @@ static void test_s1002_60e1(void)
         for (size_t l = 0; l < nj; l++) mirrored |= fabs(jumps[k] + jumps[l]) < 3e-3;
         CHECK_MSG(mirrored, "jump at %.4f has no mirror image", jumps[k]);
     }
+    /* part of the table (the dynamics builds the rows around its start only): grid rows 130..175,
+     * y = 3..7.5 mm, across the flange jumps, are the whole table's rows from the one at 3 mm on,
+     * jump rows included, to the bit */
+    dyn_contact_table *part = NULL;
+    CHECK_OK(dyn_contact_table_build_rows(&part, g, -10, 0.1, 130, 175, 0.0, 2.0, DYN_TABLE_ROLL_FREE));
+    size_t i0 = 0;
+    while (i0 < dyn_contact_table_size(t) && dyn_contact_table_row(t, i0)->y_mm < 3.0 - 1e-9) i0++;
+    if (part) {
+        size_t np = dyn_contact_table_size(part);
+        CHECK(np > 46 && i0 + np <= dyn_contact_table_size(t)); /* 46 grid rows and the jumps' rows */
+        for (size_t i = 0; i < np && i0 + i < dyn_contact_table_size(t); i++)
+            CHECK_MSG(!memcmp(dyn_contact_table_row(part, i), dyn_contact_table_row(t, i0 + i), sizeof(dyn_contact_row)),
+                      "row %zu of the part (y = %.4f mm) differs from the whole table's", i, dyn_contact_table_row(part, i)->y_mm);
+        CHECK(fabs(dyn_contact_table_row(part, np - 1)->y_mm - 7.5) < 1e-9);
+    }
+    dyn_contact_table_free(part);
     dyn_contact_row a, b;
     /* dr is odd in y for identical left/right profiles */
     CHECK_OK(dyn_contact_table_eval(t, 2.5, &a));

@@ -1,5 +1,6 @@
 /* Rigid wheel–rail contact geometry: contact locus, gap minima, rigid wheelset position
  * (see dyn/contact.h). */
+#define _DEFAULT_SOURCE /* madvise's MADV_HUGEPAGE (Linux) beside the project's _POSIX_C_SOURCE */
 #include "dyn/contact.h"
 
 #include "contact_impl.h"
@@ -9,6 +10,7 @@
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
 
 #define WHEEL_STEP_MM 0.2   /* sampling of the wheel profile for the coarse gap scan (minima refined) */
 #define RAIL_TABLE_STEP_MM 0.01
@@ -727,6 +729,23 @@ static void block_range(const double *v, size_t n, size_t b, double *lo, double 
         *lo = fmin(*lo, v[i]), *hi = fmax(*hi, v[i]);
 }
 
+/* The gap arrays are large (about 9 MB per side on a 14 mm table) and read a row here and a row
+ * there. A page fault costs about 9 us per 4 KiB page on the project's machines (a fresh 18 MB array
+ * 42 ms: most of a field's build), so they are asked for in transparent huge pages where the system
+ * has them (Linux, THP in madvise mode); the 600 km demo then runs 5 % faster (docs/performance.md).
+ * Elsewhere this is a plain aligned allocation. Freed with free(). */
+#define FIELD_HUGE_PAGE (2u << 20)
+static void *field_array(size_t bytes)
+{
+    void *p = NULL;
+    if (bytes < FIELD_HUGE_PAGE) return malloc(bytes);
+    if (posix_memalign(&p, FIELD_HUGE_PAGE, bytes)) return NULL;
+#ifdef MADV_HUGEPAGE
+    (void)madvise(p, bytes, MADV_HUGEPAGE); /* advice only: the array is the same without it */
+#endif
+    return p;
+}
+
 int dyn_gap_field_create(dyn_gap_field **out, const dyn_contact_geom *g, double y_max, double dy)
 {
     if (!out || !g || !(y_max > 0) || !(dy > 0)) return dyn_error_set(DYN_EINVAL, NULL, 0, "gap field: bad arguments");
@@ -739,7 +758,7 @@ int dyn_gap_field_create(dyn_gap_field **out, const dyn_contact_geom *g, double 
     for (int side = 0; side < 2 && rc == 0; side++) {
         const wheel_samples *w = &g->ws[side];
         f->ns[side] = w->n;
-        f->g0[side] = malloc(f->ny * w->n * sizeof(double));
+        f->g0[side] = field_array(f->ny * w->n * sizeof(double));
         f->u[side] = malloc(w->n * sizeof(double));
         f->vk[side] = malloc(w->n * sizeof(double));
         f->ds[side] = malloc(w->n * sizeof(double));

@@ -96,17 +96,25 @@ int dyn_contact_table_build(dyn_contact_table **out, const dyn_contact_geom *g, 
 {
     if (!out || !g || !(step > 0) || !(y_max >= y_min))
         return dyn_error_set(DYN_EINVAL, NULL, 0, "contact table: bad range %g:%g:%g", y_min, y_max, step);
+    size_t n = (size_t)floor((y_max - y_min) / step + 1e-9) + 1;
+    return dyn_contact_table_build_rows(out, g, y_min, step, 0, n - 1, yaw, gap_max, mode);
+}
+
+int dyn_contact_table_build_rows(dyn_contact_table **out, const dyn_contact_geom *g, double y_min, double step,
+                                 size_t i_lo, size_t i_hi, double yaw, double gap_max, dyn_table_mode mode)
+{
+    if (!out || !g || !(step > 0) || i_hi < i_lo)
+        return dyn_error_set(DYN_EINVAL, NULL, 0, "contact table: bad rows %zu..%zu of %g:%g", i_lo, i_hi, y_min, step);
     *out = NULL;
     dyn_contact_table *t = calloc(1, sizeof *t);
     if (!t) return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
     t->mode = mode;
-    size_t n = (size_t)floor((y_max - y_min) / step + 1e-9) + 1;
     dyn_contact_row prev, cur;
     int rc = 0;
-    for (size_t i = 0; i < n && rc == 0; i++) {
+    for (size_t i = i_lo; i <= i_hi && rc == 0; i++) {
         double y = y_min + (double)i * step;
         if ((rc = compute_row(t, g, y, yaw, gap_max, &cur))) break;
-        if (i > 0 && !rows_correspond(&prev, &cur)) rc = refine(t, g, &prev, &cur, yaw, gap_max, 0);
+        if (i > i_lo && !rows_correspond(&prev, &cur)) rc = refine(t, g, &prev, &cur, yaw, gap_max, 0);
         if (rc == 0) rc = push_row(t, &cur);
         prev = cur;
     }

@@ -152,6 +152,7 @@ struct dyn_sim {
     double settle_s; /* length of the settling phase in use (t from -settle_s to 0) */
     double gauge_table;
     double table_y_max_mm;    /* opt.table_y_max_mm widened by the track's largest gauge widening */
+    double rows_lo_mm, rows_hi_mm; /* the tables' rigid rows cover at least this range (table_rows_range) */
     double half_len_m;
     double *atol;
     char (*names)[32];
@@ -290,6 +291,20 @@ static int add_table(dyn_sim *S, const dyn_profile *wl, const dyn_profile *wr, i
     return 0;
 }
 
+/* On rigid track the loop takes its contact from the gap field, and the tables' rigid rows serve
+ * only the start: the reference axle height at y = 0 and each wheelset's initial approach at its
+ * initial shift (sim_table_side, left side). So only the rows around those are built, about 25 of
+ * the 281 of a 14 mm table and half of a table's build time; they are the whole table's rows to the
+ * bit. The margin covers the jump blending (half the 1 mm jump width) and the bracketing grid rows.
+ * Flexible track runs on the rigid rows: the whole range. */
+static void table_rows_range(dyn_sim *S)
+{
+    double lo = 0, hi = 0, margin = 1.0 + 2 * S->opt.table_step_mm;
+    for (int i = 0; i < DYN_VEH_NWS; i++) lo = fmin(lo, S->opt.init_ws_y_mm[i]), hi = fmax(hi, S->opt.init_ws_y_mm[i]);
+    S->rows_lo_mm = S->td->flex.enabled ? -S->table_y_max_mm : lo - margin;
+    S->rows_hi_mm = S->td->flex.enabled ? S->table_y_max_mm : hi + margin;
+}
+
 /* Builds the recorded tables, or takes them from the cache all at once (so that runs starting
  * together build different tables at the same time). */
 static int acquire_tables(dyn_sim *S)
@@ -299,13 +314,12 @@ static int acquire_tables(dyn_sim *S)
     g.b2b_mm = S->veh.b2b_mm;
     g.flange_back_y_mm = S->veh.flange_back_y_mm;
     g.r0_mm = S->veh.r0_mm;
+    sim_table_grid grid = {S->table_y_max_mm, S->opt.table_step_mm, S->opt.table_gap_max_mm, S->rows_lo_mm, S->rows_hi_mm};
     if (S->opt.table_cache)
-        return sim_table_cache_get_all(S->opt.table_cache, S->tab, S->ntab, S->td->rail_profiles, &g,
-                                       S->table_y_max_mm, S->opt.table_step_mm, S->opt.table_gap_max_mm);
+        return sim_table_cache_get_all(S->opt.table_cache, S->tab, S->ntab, S->td->rail_profiles, &g, &grid);
     for (int k = 0; k < S->ntab; k++) {
         sim_table *t = &S->tab[k];
-        int rc = sim_table_build(t, t->wheel[0], t->wheel[1], S->td->rail_profiles[t->rail], t->rail, t->incl, &g,
-                                 S->table_y_max_mm, S->opt.table_step_mm, S->opt.table_gap_max_mm);
+        int rc = sim_table_build(t, t->wheel[0], t->wheel[1], S->td->rail_profiles[t->rail], t->rail, t->incl, &g, &grid);
         if (rc) return rc;
     }
     return 0;
@@ -1068,6 +1082,7 @@ int dyn_sim_create(dyn_sim **out, const dyn_vehicle *veh, const dyn_track *track
     for (size_t k = 0; k < S->td->n_sections; k++)
         S->table_y_max_mm = fmax(S->table_y_max_mm, opt.table_y_max_mm + fabs(S->td->sections[k].gauge_widening_mm));
     S->table_y_max_mm = fmin(S->table_y_max_mm, 40.0);
+    table_rows_range(S);
     {
         const dyn_flex_track *f = &S->td->flex;
         dyn_flex_support_eval(f, 0.5 * (f->sleeper_k_vert_outer + f->sleeper_k_vert_inner), &S->flex_sup[0]);

@@ -82,8 +82,13 @@ void sim_kalker(const sim_lookup *L, double g, double *c11, double *c22, double 
 }
 
 int sim_table_build(sim_table *t, const dyn_profile *wl, const dyn_profile *wr, const dyn_profile *rail_upright,
-                    int rail_index, double incl, const dyn_track_geom *geom, double ymax, double step, double gapmax)
+                    int rail_index, double incl, const dyn_track_geom *geom, const sim_table_grid *grid)
 {
+    double ymax = grid->y_max_mm, step = grid->step_mm;
+    /* the grid rows of [-ymax, ymax] (as dyn_contact_table_build counts them) that bracket the rows' range */
+    size_t n = (size_t)floor(2 * ymax / step + 1e-9) + 1;
+    double lo = floor((grid->rows_lo_mm + ymax) / step), hi = ceil((grid->rows_hi_mm + ymax) / step);
+    size_t i_lo = lo > 0 ? (size_t)lo : 0, i_hi = hi < (double)(n - 1) ? (size_t)(hi > 0 ? hi : 0) : n - 1;
     memset(t, 0, sizeof *t);
     t->wheel[0] = wl, t->wheel[1] = wr, t->rail = rail_index, t->incl = incl;
     dyn_profile *rail = NULL;
@@ -92,7 +97,7 @@ int sim_table_build(sim_table *t, const dyn_profile *wl, const dyn_profile *wr, 
     dyn_contact_geom *g = NULL;
     if (!rc) rc = dyn_contact_geom_create(&g, wl, wr, rail, rail, geom);
     dyn_contact_table *tab = NULL;
-    if (!rc) rc = dyn_contact_table_build(&tab, g, -ymax, ymax, step, 0.0, gapmax, DYN_TABLE_ROLL_FREE);
+    if (!rc) rc = dyn_contact_table_build_rows(&tab, g, -ymax, step, i_lo, i_hi, 0.0, grid->gap_max_mm, DYN_TABLE_ROLL_FREE);
     if (!rc) {
         t->n = dyn_contact_table_size(tab);
         t->rows = malloc(t->n * sizeof *t->rows);

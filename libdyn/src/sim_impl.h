@@ -65,12 +65,19 @@ void sim_lookup_free(sim_lookup *L);
 void sim_hertz_shape(const sim_lookup *L, double q, double *m, double *n, double *r);
 void sim_kalker(const sim_lookup *L, double a_over_b, double *c11, double *c22, double *c23);
 
+/* A table's grid: the gap field and the rigid rows' grid over y in [-y_max, y_max] (mm) with the rows'
+ * step and gap limit; the rigid rows are built only where the grid meets [rows_lo, rows_hi] (widened
+ * to the bracketing grid rows). */
+typedef struct {
+    double y_max_mm, step_mm, gap_max_mm, rows_lo_mm, rows_hi_mm;
+} sim_table_grid;
+
 /* sim_table_build through a cache (sim_table_cache.c) for the n tables t[] whose keys (wheel, rail
  * index into rail_upright, incl) are set: each t[k] then refers to the cache's table (shared). */
 int sim_table_cache_get_all(dyn_table_cache *c, sim_table *t, int n, const dyn_profile *const *rail_upright,
-                            const dyn_track_geom *geom, double ymax, double step, double gapmax);
+                            const dyn_track_geom *geom, const sim_table_grid *grid);
 int sim_table_build(sim_table *t, const dyn_profile *wl, const dyn_profile *wr, const dyn_profile *rail_upright,
-                    int rail_index, double incl, const dyn_track_geom *geom, double ymax, double step, double gapmax);
+                    int rail_index, double incl, const dyn_track_geom *geom, const sim_table_grid *grid);
 void sim_table_free(sim_table *t);
 /* Side data at lateral shift y (returns 1 if y is outside the table). */
 int sim_table_side(const sim_table *t, int side, double y, sim_side *out);

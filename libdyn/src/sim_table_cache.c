@@ -18,7 +18,8 @@
 
 typedef struct {
     dyn_profile *wheel[2], *rail; /* copies: the key, compared by content */
-    double incl, ymax, step, gapmax;
+    double incl;
+    sim_table_grid grid;
     dyn_track_geom geom;
     int ready; /* 0: being built by the run that claimed it */
     sim_table table;
@@ -69,14 +70,12 @@ static int same_profile(const dyn_profile *a, const dyn_profile *b)
 }
 
 static cache_entry *find(const dyn_table_cache *c, const dyn_profile *wl, const dyn_profile *wr,
-                         const dyn_profile *rail, double incl, const dyn_track_geom *g, double ymax, double step,
-                         double gapmax)
+                         const dyn_profile *rail, double incl, const dyn_track_geom *g, const sim_table_grid *grid)
 {
     for (size_t i = 0; i < c->n; i++) {
         const cache_entry *e = c->e[i];
-        if (e->incl == incl && e->ymax == ymax && e->step == step && e->gapmax == gapmax &&
-            !memcmp(&e->geom, g, sizeof *g) && same_profile(e->wheel[0], wl) && same_profile(e->wheel[1], wr) &&
-            same_profile(e->rail, rail))
+        if (e->incl == incl && !memcmp(&e->grid, grid, sizeof *grid) && !memcmp(&e->geom, g, sizeof *g) &&
+            same_profile(e->wheel[0], wl) && same_profile(e->wheel[1], wr) && same_profile(e->rail, rail))
             return c->e[i];
     }
     return NULL;
@@ -84,7 +83,7 @@ static cache_entry *find(const dyn_table_cache *c, const dyn_profile *wl, const 
 
 /* A new entry holding the key, not yet built (under the mutex). */
 static cache_entry *claim(dyn_table_cache *c, const dyn_profile *wl, const dyn_profile *wr, const dyn_profile *rail,
-                          double incl, const dyn_track_geom *g, double ymax, double step, double gapmax)
+                          double incl, const dyn_track_geom *g, const sim_table_grid *grid)
 {
     if (c->n == c->cap) {
         size_t cap = c->cap ? 2 * c->cap : 8;
@@ -94,7 +93,7 @@ static cache_entry *claim(dyn_table_cache *c, const dyn_profile *wl, const dyn_p
     }
     cache_entry *e = calloc(1, sizeof *e);
     if (!e) return NULL;
-    e->incl = incl, e->ymax = ymax, e->step = step, e->gapmax = gapmax, e->geom = *g;
+    e->incl = incl, e->grid = *grid, e->geom = *g;
     if (dyn_profile_copy(&e->wheel[0], wl) || dyn_profile_copy(&e->wheel[1], wr) || dyn_profile_copy(&e->rail, rail)) {
         entry_free(e);
         return NULL;
@@ -116,7 +115,7 @@ static void give_up(dyn_table_cache *c, cache_entry *e)
 }
 
 int sim_table_cache_get_all(dyn_table_cache *c, sim_table *t, int n, const dyn_profile *const *rail_upright,
-                            const dyn_track_geom *geom, double ymax, double step, double gapmax)
+                            const dyn_track_geom *geom, const sim_table_grid *grid)
 {
     int rc = 0, left = n;
     unsigned char done[64] = {0};
@@ -129,17 +128,17 @@ int sim_table_cache_get_all(dyn_table_cache *c, sim_table *t, int n, const dyn_p
             const dyn_profile *wl = t[k].wheel[0], *wr = t[k].wheel[1], *rail = rail_upright[t[k].rail];
             int ri = t[k].rail;
             double incl = t[k].incl;
-            cache_entry *e = find(c, wl, wr, rail, incl, geom, ymax, step, gapmax);
+            cache_entry *e = find(c, wl, wr, rail, incl, geom, grid);
             if (e && !e->ready) continue; /* another run builds it: come back to it */
             if (!e) {
-                e = claim(c, wl, wr, rail, incl, geom, ymax, step, gapmax);
+                e = claim(c, wl, wr, rail, incl, geom, grid);
                 if (!e) {
                     rc = dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
                     break;
                 }
                 pthread_mutex_unlock(&c->mu);
                 sim_table tb;
-                rc = sim_table_build(&tb, wl, wr, rail, ri, incl, geom, ymax, step, gapmax);
+                rc = sim_table_build(&tb, wl, wr, rail, ri, incl, geom, grid);
                 pthread_mutex_lock(&c->mu);
                 if (rc) {
                     sim_table_free(&tb);
