@@ -7,6 +7,7 @@
 #include "dyn/error.h"
 
 #include <math.h>
+#include <pthread.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -636,6 +637,7 @@ struct dyn_gap_field {
     size_t ny;
     size_t ns[2];
     double *g0[2]; /* [ny][ns] gaps of the level wheelset at z_axle = -r0 */
+    size_t g0_bytes[2]; /* their allocation (field_array) */
     size_t *win[2]; /* [ny][2] samples [lo, hi) that can touch: gap within WINDOW_MM of the row's minimum */
     double *u[2];  /* signed lateral arm of each wheel sample, mm */
     double *vk[2]; /* response of each sample's stored gap to the pose's vertical terms: 1, or on a
@@ -724,26 +726,82 @@ static double block_lift(const dyn_gap_field *f, int side, size_t blk, double dz
 /* Smallest and largest of v[i] over block b of GAP_FIELD_BLOCK samples (of n). */
 static void block_range(const double *v, size_t n, size_t b, double *lo, double *hi)
 {
-    *lo = HUGE_VAL, *hi = -HUGE_VAL;
-    for (size_t i = b * GAP_FIELD_BLOCK; i < n && i < (b + 1) * GAP_FIELD_BLOCK; i++)
-        *lo = fmin(*lo, v[i]), *hi = fmax(*hi, v[i]);
+    double l = HUGE_VAL, h = -HUGE_VAL;
+    for (size_t i = b * GAP_FIELD_BLOCK; i < n && i < (b + 1) * GAP_FIELD_BLOCK; i++) {
+        /* (not fmin / fmax, libm calls: the field's build does this for every sample of every row) */
+        if (v[i] < l) l = v[i];
+        if (v[i] > h) h = v[i];
+    }
+    *lo = l, *hi = h;
 }
 
 /* The gap arrays are large (about 9 MB per side on a 14 mm table) and read a row here and a row
- * there. A page fault costs about 9 us per 4 KiB page on the project's machines (a fresh 18 MB array
- * 42 ms: most of a field's build), so they are asked for in transparent huge pages where the system
- * has them (Linux, THP in madvise mode); the 600 km demo then runs 5 % faster (docs/performance.md).
- * Elsewhere this is a plain aligned allocation. Freed with free(). */
+ * there. A fresh page costs a fault (about 9 us per 4 KiB page on the project's machines: a fresh
+ * 18 MB array 42 ms, most of a field's build) and the kernel's zeroing of it, so the arrays are
+ * asked for in transparent huge pages where the system has them (Linux, THP in madvise mode;
+ * elsewhere a plain aligned allocation), and freed arrays are kept for the next fields (a campaign
+ * builds fields of about the same sizes step after step): up to FIELD_POOL_BYTES, reused for a
+ * request of at least FIELD_POOL_FIT of their size. Each field writes every element of its arrays,
+ * so a reused array gives the same field to the bit. */
 #define FIELD_HUGE_PAGE (2u << 20)
-static void *field_array(size_t bytes)
+#define FIELD_POOL 32
+#define FIELD_POOL_BYTES ((size_t)256 << 20)
+#define FIELD_POOL_FIT 0.8
+static struct {
+    pthread_mutex_t mu;
+    void *p[FIELD_POOL];
+    size_t bytes[FIELD_POOL];
+    size_t n, total;
+} field_pool = {PTHREAD_MUTEX_INITIALIZER, {NULL}, {0}, 0, 0};
+
+static void pool_remove(size_t k, void **p, size_t *bytes) /* (under the mutex) */
 {
-    void *p = NULL;
+    *p = field_pool.p[k], *bytes = field_pool.bytes[k];
+    field_pool.total -= *bytes;
+    field_pool.n--;
+    field_pool.p[k] = field_pool.p[field_pool.n], field_pool.bytes[k] = field_pool.bytes[field_pool.n];
+}
+
+static void *field_array(size_t bytes, size_t *got)
+{
+    *got = bytes;
     if (bytes < FIELD_HUGE_PAGE) return malloc(bytes);
+    /* whole huge pages: the next step's field, of a few samples more or less, fits the same array */
+    bytes = (bytes + FIELD_HUGE_PAGE - 1) / FIELD_HUGE_PAGE * FIELD_HUGE_PAGE;
+    *got = bytes;
+    void *p = NULL, *stale[FIELD_POOL];
+    size_t n_stale = 0, unused;
+    pthread_mutex_lock(&field_pool.mu);
+    size_t best = field_pool.n;
+    for (size_t k = 0; k < field_pool.n; k++)
+        if (field_pool.bytes[k] >= bytes && FIELD_POOL_FIT * (double)field_pool.bytes[k] <= (double)bytes &&
+            (best == field_pool.n || field_pool.bytes[k] < field_pool.bytes[best]))
+            best = k;
+    if (best < field_pool.n) pool_remove(best, &p, got);
+    else /* a miss: the smaller arrays are of profiles that grew since, let them go */
+        for (size_t k = field_pool.n; k-- > 0;)
+            if (field_pool.bytes[k] < bytes) pool_remove(k, &stale[n_stale++], &unused);
+    pthread_mutex_unlock(&field_pool.mu);
+    for (size_t k = 0; k < n_stale; k++) free(stale[k]);
+    if (p) return p;
     if (posix_memalign(&p, FIELD_HUGE_PAGE, bytes)) return NULL;
 #ifdef MADV_HUGEPAGE
     (void)madvise(p, bytes, MADV_HUGEPAGE); /* advice only: the array is the same without it */
 #endif
     return p;
+}
+
+static void field_array_free(void *p, size_t bytes)
+{
+    if (!p) return;
+    if (bytes >= FIELD_HUGE_PAGE) {
+        pthread_mutex_lock(&field_pool.mu);
+        int kept = field_pool.n < FIELD_POOL && field_pool.total + bytes <= FIELD_POOL_BYTES;
+        if (kept) field_pool.p[field_pool.n] = p, field_pool.bytes[field_pool.n++] = bytes, field_pool.total += bytes;
+        pthread_mutex_unlock(&field_pool.mu);
+        if (kept) return;
+    }
+    free(p);
 }
 
 int dyn_gap_field_create(dyn_gap_field **out, const dyn_contact_geom *g, double y_max, double dy)
@@ -758,7 +816,7 @@ int dyn_gap_field_create(dyn_gap_field **out, const dyn_contact_geom *g, double 
     for (int side = 0; side < 2 && rc == 0; side++) {
         const wheel_samples *w = &g->ws[side];
         f->ns[side] = w->n;
-        f->g0[side] = field_array(f->ny * w->n * sizeof(double));
+        f->g0[side] = field_array(f->ny * w->n * sizeof(double), &f->g0_bytes[side]);
         f->u[side] = malloc(w->n * sizeof(double));
         f->vk[side] = malloc(w->n * sizeof(double));
         f->ds[side] = malloc(w->n * sizeof(double));
@@ -791,7 +849,8 @@ int dyn_gap_field_create(dyn_gap_field **out, const dyn_contact_geom *g, double 
             /* only samples near the row's lowest gap can touch: within the pose's vertical terms the
              * gap varies across the wheel by at most |S| * roll (< 1 mm for roll < 0.01 rad) */
             double gmin = HUGE_VAL;
-            for (size_t i = 0; i < w->n; i++) gmin = fmin(gmin, row[i]);
+            for (size_t i = 0; i < w->n; i++)
+                if (row[i] < gmin) gmin = row[i];
             size_t lo = 0, hi = w->n;
             while (lo < w->n && !(row[lo] < gmin + GAP_FIELD_WINDOW_MM)) lo++;
             while (hi > lo && !(row[hi - 1] < gmin + GAP_FIELD_WINDOW_MM)) hi--;
@@ -815,7 +874,7 @@ void dyn_gap_field_free(dyn_gap_field *f)
 {
     if (!f) return;
     for (int s = 0; s < 2; s++) {
-        free(f->g0[s]), free(f->u[s]), free(f->vk[s]), free(f->ds[s]), free(f->win[s]);
+        field_array_free(f->g0[s], f->g0_bytes[s]), free(f->u[s]), free(f->vk[s]), free(f->ds[s]), free(f->win[s]);
         free(f->bmin[s]), free(f->bu_lo[s]), free(f->bu_hi[s]);
     }
     free(f);
