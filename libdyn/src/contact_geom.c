@@ -642,6 +642,8 @@ struct dyn_gap_field {
     double *u[2];  /* signed lateral arm of each wheel sample, mm */
     double *vk[2]; /* response of each sample's stored gap to the pose's vertical terms: 1, or on a
                     * steep sample cos a / cos a_c (its normal gap moves by cos a per mm) */
+    double *ca[2]; /* steep_cos of each sample's slope: its normal approach per unit of stored gap
+                    * (the strips' and the zones' strip shares use it for every overlapping sample) */
     double *ds[2]; /* arc length each sample stands for (half the distance of its neighbours), the
                     * strip law's strip width (emit_zone, dyn_gap_field_strips) */
     /* Blocks of GAP_FIELD_BLOCK samples, so that dyn_gap_field_zones can skip those that cannot
@@ -820,12 +822,13 @@ int dyn_gap_field_create(dyn_gap_field **out, const dyn_contact_geom *g, double 
         f->u[side] = malloc(w->n * sizeof(double));
         f->vk[side] = malloc(w->n * sizeof(double));
         f->ds[side] = malloc(w->n * sizeof(double));
+        f->ca[side] = malloc(w->n * sizeof(double));
         f->win[side] = malloc(2 * f->ny * sizeof(size_t));
         size_t nb = f->nblk[side] = (w->n + GAP_FIELD_BLOCK - 1) / GAP_FIELD_BLOCK;
         f->bmin[side] = malloc(f->ny * (nb ? nb : 1) * sizeof(double));
         f->bu_lo[side] = malloc((nb ? nb : 1) * sizeof(double));
         f->bu_hi[side] = malloc((nb ? nb : 1) * sizeof(double));
-        if (!f->g0[side] || !f->u[side] || !f->vk[side] || !f->ds[side] || !f->win[side] || !f->bmin[side] || !f->bu_lo[side] ||
+        if (!f->g0[side] || !f->u[side] || !f->vk[side] || !f->ds[side] || !f->ca[side] || !f->win[side] || !f->bmin[side] || !f->bu_lo[side] ||
             !f->bu_hi[side]) {
             rc = dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
             break;
@@ -835,6 +838,7 @@ int dyn_gap_field_create(dyn_gap_field **out, const dyn_contact_geom *g, double 
             double df = w->dF[i];
             f->u[side][i] = sgn * (0.5 * g->track.b2b_mm - g->track.flange_back_y_mm + w->S[i]);
             f->vk[side][i] = is_steep(df) ? cos_of_slope(df) / steep_cos(df) : 1.0;
+            f->ca[side][i] = steep_cos(df);
             f->ds[side][i] = 0.5 * fabs(w->s[i + 1 < w->n ? i + 1 : i] - w->s[i > 0 ? i - 1 : i]);
         }
         for (size_t b = 0; b < nb; b++) block_range(f->u[side], w->n, b, &f->bu_lo[side][b], &f->bu_hi[side][b]);
@@ -874,7 +878,7 @@ void dyn_gap_field_free(dyn_gap_field *f)
 {
     if (!f) return;
     for (int s = 0; s < 2; s++) {
-        field_array_free(f->g0[s], f->g0_bytes[s]), free(f->u[s]), free(f->vk[s]), free(f->ds[s]), free(f->win[s]);
+        field_array_free(f->g0[s], f->g0_bytes[s]), free(f->u[s]), free(f->vk[s]), free(f->ds[s]), free(f->ca[s]), free(f->win[s]);
         free(f->bmin[s]), free(f->bu_lo[s]), free(f->bu_hi[s]);
     }
     free(f);
@@ -886,7 +890,8 @@ typedef struct {
     const dyn_contact_geom *g;
     int side;
     double eps;
-    const double *gap, *s_w, *dF, *ds_w; /* the window's gaps and wheel samples' arc length, slope, width */
+    const double *gap, *s_w, *dF, *ds_w, *ca_w; /* the window's gaps and wheel samples' arc length, slope,
+                                                 * width and steep_cos */
     const size_t *iv_w;           /* and their spline intervals */
     size_t n;
     ws_frame fm;
@@ -961,7 +966,7 @@ static void emit_zone(const zone_ctx *c, size_t lo, size_t hi, double w, dyn_gap
      * interpolation): every overlapping sample, its arc length times its normal approach */
     double strip = 0;
     for (size_t q = lo; q <= hi; q++)
-        if (gap[q] < 0) strip += c->ds_w[q] * steep_cos(c->dF[q]) * -gap[q];
+        if (gap[q] < 0) strip += c->ds_w[q] * c->ca_w[q] * -gap[q];
     dyn_gap_zone *z = &zones[(*n_zones)++];
     z->strip_mm2 = strip;
     spline_hints h = {c->iv_w[deep], SIZE_MAX};
@@ -1079,7 +1084,7 @@ int dyn_gap_field_zones(const dyn_gap_field *f, int side, double y, double z_axl
         i = end;
     }
     /* runs of overlap, each split at its interior local maxima into basins */
-    zone_ctx zc = {.g = g, .side = side, .eps = eps, .gap = gap, .s_w = s_w, .dF = dF, .ds_w = f->ds[side] + w0,
+    zone_ctx zc = {.g = g, .side = side, .eps = eps, .gap = gap, .s_w = s_w, .dF = dF, .ds_w = f->ds[side] + w0, .ca_w = f->ca[side] + w0,
                    .iv_w = g->ws[side].iv + w0,
                    .n = n, .m = make_rail_map(g, side)};
     dyn_wheelset_pose pose = {y, z_axle, roll, 0.0};
@@ -1195,7 +1200,7 @@ int dyn_gap_field_strips(const dyn_gap_field *f, int side, double y, double z_ax
     size_t ntot = f->ns[side];
     const double *g1 = f->g0[side] + k * ntot, *g2 = g1 + ntot;
     const double *g0 = k > 0 ? g1 - ntot : NULL, *g3 = k + 2 < f->ny ? g2 + ntot : NULL;
-    const double *u = f->u[side], *vk = f->vk[side], *dF = g->ws[side].dF;
+    const double *u = f->u[side], *vk = f->vk[side];
     /* Hermite basis and its derivative in fr */
     double h00 = (1 + 2 * fr) * (1 - fr) * (1 - fr), h10 = fr * (1 - fr) * (1 - fr), h01 = fr * fr * (3 - 2 * fr),
            h11 = fr * fr * (fr - 1);
@@ -1227,7 +1232,7 @@ int dyn_gap_field_strips(const dyn_gap_field *f, int side, double y, double z_ax
         }
         double overlap = lift - gv;
         if (!(overlap > 0)) continue;
-        double ca = steep_cos(dF[q]), kq = c * f->ds[side][q] * ca * ca, fq = kq * overlap, gy = gt / f->dy;
+        double ca = f->ca[side][q], kq = c * f->ds[side][q] * ca * ca, fq = kq * overlap, gy = gt / f->dy;
         uu += 0.5 * fq * overlap;
         /* d gap / d(y, z, roll) = (gy, -vk, -r0 gy - vk u); the force is fq times it */
         qy += fq * gy;
