@@ -99,12 +99,16 @@ typedef struct {
     double pen0;              /* initial normal approach estimate [mm] */
 } sim_ws;
 
-/* The gap-field zones of one wheel and the inputs they came from (field_side_memo). */
+/* The gap-field zones of one wheel and the inputs they came from (field_side_memo), and the strip
+ * law's load at those inputs once computed (the Jacobian's columns of the wheelset's own rates move
+ * the wheel's creep but not its strips). */
 typedef struct {
     const sim_table *tb;
     double in[5]; /* lateral shift, axle height, roll, rail drop, Kik-Piotrowski epsilon */
     int valid;
     sim_side side;
+    int strips_valid;
+    double strips[3]; /* Qy, Qz, Qroll of dyn_gap_field_strips */
 } zone_memo;
 
 /* What one wheel's contact adds to the equations: per loaded zone, in zone order, the increments
@@ -440,7 +444,7 @@ static int field_side_memo(dyn_sim *S, int ws, int side, const sim_table *tb, do
     zone_memo *M = &S->memo[ws][side];
     const double in[5] = {y, zw, rl, dzr, S->opt.material.kp_epsilon};
     if (!(M->valid && M->tb == tb && memcmp(M->in, in, sizeof in) == 0)) {
-        M->valid = 0;
+        M->valid = 0, M->strips_valid = 0;
         if (sim_field_side(tb, side, y, zw, rl, dzr, in[4], &M->side)) return 1;
         M->valid = 1, M->tb = tb;
         memcpy(M->in, in, sizeof in);
@@ -746,12 +750,17 @@ static int eval(dyn_sim *S, double t, const double *y, double *yd, sim_rec *R)
                     }
                 }
                 if (strips) {
-                    double Qy, Qz, Qr, U;
-                    if (dyn_gap_field_strips(tb->field, sd, yl, zw, rl, dzr, c_strip, &Qy, &Qz, &Qr, &U)) {
+                    zone_memo *ZM = &S->memo[i][sd]; /* its inputs are this wheel's (field_side_memo above) */
+                    double U;
+                    if (!ZM->strips_valid &&
+                        dyn_gap_field_strips(tb->field, sd, yl, zw, rl, dzr, c_strip, &ZM->strips[0], &ZM->strips[1],
+                                             &ZM->strips[2], &U)) {
                         snprintf(S->rhs_msg, sizeof S->rhs_msg, "wheelset %d %s wheel: %s", i, sd ? "right" : "left",
                                  dyn_error_message());
                         return 1;
                     }
+                    ZM->strips_valid = 1;
+                    double Qy = ZM->strips[0], Qz = ZM->strips[1], Qr = ZM->strips[2];
                     int z = LD->n++;
                     LD->fy[z] = Qy, LD->fz[z] = Qz, LD->mx[z] = Qr;
                     LD->mz[z] = LD->tq[z] = LD->fx[z] = LD->fu[z] = LD->fw[z] = LD->mth[z] = 0;
