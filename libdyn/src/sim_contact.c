@@ -87,8 +87,10 @@ int sim_table_build(sim_table *t, const dyn_profile *wl, const dyn_profile *wr, 
     double ymax = grid->y_max_mm, step = grid->step_mm;
     /* the grid rows of [-ymax, ymax] (as dyn_contact_table_build counts them) that bracket the rows' range */
     size_t n = (size_t)floor(2 * ymax / step + 1e-9) + 1;
-    double lo = floor((grid->rows_lo_mm + ymax) / step), hi = ceil((grid->rows_hi_mm + ymax) / step);
-    size_t i_lo = lo > 0 ? (size_t)lo : 0, i_hi = hi < (double)(n - 1) ? (size_t)(hi > 0 ? hi : 0) : n - 1;
+    double top = (double)(n - 1);
+    double lo = fmax(0.0, fmin(top, floor((grid->rows_lo_mm + ymax) / step)));
+    double hi = fmax(lo, fmin(top, ceil((grid->rows_hi_mm + ymax) / step)));
+    size_t i_lo = (size_t)lo, i_hi = (size_t)hi;
     memset(t, 0, sizeof *t);
     t->wheel[0] = wl, t->wheel[1] = wr, t->rail = rail_index, t->incl = incl;
     dyn_profile *rail = NULL;
