@@ -122,8 +122,9 @@ static void test_validation(void)
     CHECK(dyn_profile_create(&p, DYN_PROFILE_RAIL, y6, z6, 4, "dup.csv") == DYN_EINPUT);
 }
 
-/* dyn_profile_eval_near must give dyn_profile_eval's result to the bit whatever the hint (the
- * contact searches rely on it: their results do not change), at knots, ends and outside [0, L]. */
+/* dyn_profile_eval_near and dyn_profile_eval_y_near must give dyn_profile_eval's result to the bit
+ * whatever the hint (the contact searches rely on it: their results do not change), at knots, ends
+ * and outside [0, L]. */
 static void test_eval_near(void)
 {
     dyn_profile *p = crown_arc(80.0, 0.5, 57);
@@ -145,6 +146,13 @@ static void test_eval_near(void)
             CHECK_OK(dyn_profile_eval_near(p, probes[k], &hint, &b));
             tried++;
             if (memcmp(&a, &b, sizeof a) != 0 || hint != dyn_profile_interval(p, probes[k])) bad++;
+            /* the y-only evaluation of the contact geometry's Newton iteration: the same y and ty */
+            double y, ty;
+            hint = hints[h];
+            dyn_profile_eval_y_near(p, probes[k], &hint, &y, &ty);
+            if (memcmp(&y, &a.y, sizeof y) != 0 || memcmp(&ty, &a.ty, sizeof ty) != 0 ||
+                hint != dyn_profile_interval(p, probes[k]))
+                bad++;
         }
     CHECK_MSG(bad == 0, "%zu of %zu evaluations differ from dyn_profile_eval", bad, tried);
     dyn_profile_free(p);

@@ -144,14 +144,15 @@ static double rail_z_exact(const dyn_profile *p, const rail_table *r, double y, 
     if (z == HUGE_VAL) return z;
     if (*hint == SIZE_MAX) *hint = r->iv[(size_t)((y - r->c0) / r->step)]; /* (in the table: checked above) */
     double s_table = s;
-    dyn_profile_point pt;
     for (int it = 0; it < 4; it++) {
-        dyn_profile_eval_near(p, s, hint, &pt);
-        if (fabs(pt.ty) < 1e-6) break;
-        double ds = (y - pt.y) / pt.ty;
+        double py, pty;
+        dyn_profile_eval_y_near(p, s, hint, &py, &pty);
+        if (fabs(pty) < 1e-6) break;
+        double ds = (y - py) / pty;
         s += ds;
         if (fabs(ds) < 1e-10) break;
     }
+    dyn_profile_point pt;
     dyn_profile_eval_near(p, s, hint, &pt);
     if (fabs(pt.y - y) > 1e-6) { /* not converged (steep face): keep the table's values */
         if (s_out) *s_out = s_table;

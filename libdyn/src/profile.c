@@ -284,6 +284,23 @@ static int eval_at(const dyn_profile *p, double t, size_t *hint, dyn_profile_poi
     return 0;
 }
 
+void dyn_profile_eval_y_near(const dyn_profile *p, double t, size_t *hint, double *y, double *ty)
+{
+    /* eval_at's y and ty, by the same operations */
+    t = clamp_arc(p, t);
+    size_t i = *hint < p->n - 1 ? find_interval_near(p, t, *hint) : find_interval(p, t);
+    *hint = i;
+    double h = p->s[i + 1] - p->s[i];
+    double A = (p->s[i + 1] - t) / h, B = 1.0 - A;
+    const double *v[2] = {p->y, p->z}, *m[2] = {p->my, p->mz};
+    double d1[2];
+    for (int k = 0; k < 2; k++)
+        d1[k] = (v[k][i + 1] - v[k][i]) / h - (3 * A * A - 1) * h / 6.0 * m[k][i] +
+                (3 * B * B - 1) * h / 6.0 * m[k][i + 1];
+    *y = A * v[0][i] + B * v[0][i + 1] + ((A * A * A - A) * m[0][i] + (B * B * B - B) * m[0][i + 1]) * h * h / 6.0;
+    *ty = d1[0] / hypot(d1[0], d1[1]);
+}
+
 int dyn_profile_eval(const dyn_profile *p, double t, dyn_profile_point *out)
 {
     if (!p || !out) return dyn_error_set(DYN_EINVAL, NULL, 0, "dyn_profile_eval: NULL argument");

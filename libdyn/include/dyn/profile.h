@@ -60,6 +60,9 @@ int dyn_profile_eval(const dyn_profile *p, double s, dyn_profile_point *out);
  * from dyn_profile_interval or an earlier call at a nearby s; any value is safe) and stored there:
  * for a contact search's many evaluations at nearby arc lengths. */
 int dyn_profile_eval_near(const dyn_profile *p, double s, size_t *hint, dyn_profile_point *out);
+/* Only y and ty of dyn_profile_eval_near (the same values to the bit; hint must not be NULL): what a
+ * Newton iteration for the point at a given y needs (the contact geometry's rail point). */
+void dyn_profile_eval_y_near(const dyn_profile *p, double s, size_t *hint, double *y, double *ty);
 /* Index i of the spline interval [s_i, s_i+1] holding arc length s (clamped to [0, length]). */
 size_t dyn_profile_interval(const dyn_profile *p, double s);
 /* First arc length (in point order) where the profile crosses the vertical line at y, searching
