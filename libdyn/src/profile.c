@@ -258,47 +258,60 @@ static double clamp_arc(const dyn_profile *p, double t)
     return !(t >= 0) ? 0 : t > L ? L : t;
 }
 
+/* The cubic spline on interval i at arc length t (clamped): its interval and weights, then the value
+ * and first and second derivatives of coordinate k (0: y, 1: z). eval_at and dyn_profile_eval_y_near
+ * share these, so they give the same bits. */
+typedef struct {
+    size_t i;
+    double t, h, A, B;
+} spline_pos;
+
+static spline_pos spline_locate(const dyn_profile *p, double t, size_t *hint)
+{
+    spline_pos q;
+    q.t = clamp_arc(p, t);
+    q.i = hint && *hint < p->n - 1 ? find_interval_near(p, q.t, *hint) : find_interval(p, q.t);
+    if (hint) *hint = q.i;
+    q.h = p->s[q.i + 1] - p->s[q.i];
+    q.A = (p->s[q.i + 1] - q.t) / q.h, q.B = 1.0 - q.A;
+    return q;
+}
+
+static double spline_val(const double *v, const double *m, const spline_pos *q)
+{
+    size_t i = q->i;
+    double A = q->A, B = q->B, h = q->h;
+    return A * v[i] + B * v[i + 1] + ((A * A * A - A) * m[i] + (B * B * B - B) * m[i + 1]) * h * h / 6.0;
+}
+
+static double spline_d1(const double *v, const double *m, const spline_pos *q)
+{
+    size_t i = q->i;
+    double A = q->A, B = q->B, h = q->h;
+    return (v[i + 1] - v[i]) / h - (3 * A * A - 1) * h / 6.0 * m[i] + (3 * B * B - 1) * h / 6.0 * m[i + 1];
+}
+
 static int eval_at(const dyn_profile *p, double t, size_t *hint, dyn_profile_point *out)
 {
-    t = clamp_arc(p, t);
-    size_t i = hint && *hint < p->n - 1 ? find_interval_near(p, t, *hint) : find_interval(p, t);
-    if (hint) *hint = i;
-    double h = p->s[i + 1] - p->s[i];
-    double A = (p->s[i + 1] - t) / h, B = 1.0 - A;
-    const double *v[2] = {p->y, p->z}, *m[2] = {p->my, p->mz};
-    double val[2], d1[2], d2[2];
-    for (int k = 0; k < 2; k++) {
-        val[k] = A * v[k][i] + B * v[k][i + 1] +
-                 ((A * A * A - A) * m[k][i] + (B * B * B - B) * m[k][i + 1]) * h * h / 6.0;
-        d1[k] = (v[k][i + 1] - v[k][i]) / h - (3 * A * A - 1) * h / 6.0 * m[k][i] +
-                (3 * B * B - 1) * h / 6.0 * m[k][i + 1];
-        d2[k] = A * m[k][i] + B * m[k][i + 1];
-    }
-    double sp = hypot(d1[0], d1[1]);
-    out->s = t;
-    out->y = val[0];
-    out->z = val[1];
-    out->ty = d1[0] / sp;
-    out->tz = d1[1] / sp;
-    out->curvature = (d1[0] * d2[1] - d1[1] * d2[0]) / (sp * sp * sp);
+    spline_pos q = spline_locate(p, t, hint);
+    double d1y = spline_d1(p->y, p->my, &q), d1z = spline_d1(p->z, p->mz, &q);
+    double d2y = q.A * p->my[q.i] + q.B * p->my[q.i + 1], d2z = q.A * p->mz[q.i] + q.B * p->mz[q.i + 1];
+    double sp = hypot(d1y, d1z);
+    out->s = q.t;
+    out->y = spline_val(p->y, p->my, &q);
+    out->z = spline_val(p->z, p->mz, &q);
+    out->ty = d1y / sp;
+    out->tz = d1z / sp;
+    out->curvature = (d1y * d2z - d1z * d2y) / (sp * sp * sp);
     return 0;
 }
 
 void dyn_profile_eval_y_near(const dyn_profile *p, double t, size_t *hint, double *y, double *ty)
 {
-    /* eval_at's y and ty, by the same operations */
-    t = clamp_arc(p, t);
-    size_t i = *hint < p->n - 1 ? find_interval_near(p, t, *hint) : find_interval(p, t);
-    *hint = i;
-    double h = p->s[i + 1] - p->s[i];
-    double A = (p->s[i + 1] - t) / h, B = 1.0 - A;
-    const double *v[2] = {p->y, p->z}, *m[2] = {p->my, p->mz};
-    double d1[2];
-    for (int k = 0; k < 2; k++)
-        d1[k] = (v[k][i + 1] - v[k][i]) / h - (3 * A * A - 1) * h / 6.0 * m[k][i] +
-                (3 * B * B - 1) * h / 6.0 * m[k][i + 1];
-    *y = A * v[0][i] + B * v[0][i + 1] + ((A * A * A - A) * m[0][i] + (B * B * B - B) * m[0][i + 1]) * h * h / 6.0;
-    *ty = d1[0] / hypot(d1[0], d1[1]);
+    spline_pos q = spline_locate(p, t, hint);
+    double d1y = spline_d1(p->y, p->my, &q), d1z = spline_d1(p->z, p->mz, &q);
+    *y = spline_val(p->y, p->my, &q);
+    *ty = d1y / hypot(d1y, d1z);
 }
 
 int dyn_profile_eval(const dyn_profile *p, double t, dyn_profile_point *out)
