@@ -251,11 +251,12 @@ static void test_s1002_60e1(void)
         for (size_t l = 0; l < nj; l++) mirrored |= fabs(jumps[k] + jumps[l]) < 3e-3;
         CHECK_MSG(mirrored, "jump at %.4f has no mirror image", jumps[k]);
     }
-    /* part of the table (the dynamics builds the rows around its start only): grid rows 130..175,
+    /* part of the table (the dynamics builds the rows around its start only): the grid rows that
+     * bracket 3.05..7.45 mm, i.e. rows 130..175,
      * y = 3..7.5 mm, across the flange jumps, are the whole table's rows from the one at 3 mm on,
      * jump rows included, to the bit */
     dyn_contact_table *part = NULL;
-    CHECK_OK(dyn_contact_table_build_rows(&part, g, -10, 0.1, 130, 175, 0.0, 2.0, DYN_TABLE_ROLL_FREE));
+    CHECK_OK(dyn_contact_table_build_part(&part, g, -10, 10, 0.1, 3.05, 7.45, 0.0, 2.0, DYN_TABLE_ROLL_FREE));
     size_t i0 = 0;
     while (i0 < dyn_contact_table_size(t) && dyn_contact_table_row(t, i0)->y_mm < 3.0 - 1e-9) i0++;
     if (part) {

@@ -96,15 +96,22 @@ int dyn_contact_table_build(dyn_contact_table **out, const dyn_contact_geom *g, 
 {
     if (!out || !g || !(step > 0) || !(y_max >= y_min))
         return dyn_error_set(DYN_EINVAL, NULL, 0, "contact table: bad range %g:%g:%g", y_min, y_max, step);
-    size_t n = (size_t)floor((y_max - y_min) / step + 1e-9) + 1;
-    return dyn_contact_table_build_rows(out, g, y_min, step, 0, n - 1, yaw, gap_max, mode);
+    return dyn_contact_table_build_part(out, g, y_min, y_max, step, y_min, y_max, yaw, gap_max, mode);
 }
 
-int dyn_contact_table_build_rows(dyn_contact_table **out, const dyn_contact_geom *g, double y_min, double step,
-                                 size_t i_lo, size_t i_hi, double yaw, double gap_max, dyn_table_mode mode)
+int dyn_contact_table_build_part(dyn_contact_table **out, const dyn_contact_geom *g, double y_min, double y_max,
+                                 double step, double y_lo, double y_hi, double yaw, double gap_max, dyn_table_mode mode)
 {
-    if (!out || !g || !(step > 0) || i_hi < i_lo)
-        return dyn_error_set(DYN_EINVAL, NULL, 0, "contact table: bad rows %zu..%zu of %g:%g", i_lo, i_hi, y_min, step);
+    if (!out || !g || !(step > 0) || !(y_max >= y_min) || !(y_hi >= y_lo))
+        return dyn_error_set(DYN_EINVAL, NULL, 0, "contact table: bad range %g:%g:%g (part %g:%g)", y_min, y_max, step,
+                             y_lo, y_hi);
+    /* the grid rows y_min + i step, i = 0..n-1, from the last at or below y_lo to the first at or
+     * above y_hi (within the grid) */
+    size_t n = (size_t)floor((y_max - y_min) / step + 1e-9) + 1;
+    double top = (double)(n - 1);
+    double lo = fmax(0.0, fmin(top, floor((y_lo - y_min) / step)));
+    double hi = fmax(lo, fmin(top, ceil((y_hi - y_min) / step)));
+    size_t i_lo = (size_t)lo, i_hi = (size_t)hi;
     *out = NULL;
     dyn_contact_table *t = calloc(1, sizeof *t);
     if (!t) return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");

@@ -84,13 +84,7 @@ void sim_kalker(const sim_lookup *L, double g, double *c11, double *c22, double 
 int sim_table_build(sim_table *t, const dyn_profile *wl, const dyn_profile *wr, const dyn_profile *rail_upright,
                     int rail_index, double incl, const dyn_track_geom *geom, const sim_table_grid *grid)
 {
-    double ymax = grid->y_max_mm, step = grid->step_mm;
-    /* the grid rows of [-ymax, ymax] (as dyn_contact_table_build counts them) that bracket the rows' range */
-    size_t n = (size_t)floor(2 * ymax / step + 1e-9) + 1;
-    double top = (double)(n - 1);
-    double lo = fmax(0.0, fmin(top, floor((grid->rows_lo_mm + ymax) / step)));
-    double hi = fmax(lo, fmin(top, ceil((grid->rows_hi_mm + ymax) / step)));
-    size_t i_lo = (size_t)lo, i_hi = (size_t)hi;
+    double ymax = grid->y_max_mm;
     memset(t, 0, sizeof *t);
     t->wheel[0] = wl, t->wheel[1] = wr, t->rail = rail_index, t->incl = incl;
     dyn_profile *rail = NULL;
@@ -99,7 +93,8 @@ int sim_table_build(sim_table *t, const dyn_profile *wl, const dyn_profile *wr, 
     dyn_contact_geom *g = NULL;
     if (!rc) rc = dyn_contact_geom_create(&g, wl, wr, rail, rail, geom);
     dyn_contact_table *tab = NULL;
-    if (!rc) rc = dyn_contact_table_build_rows(&tab, g, -ymax, step, i_lo, i_hi, 0.0, grid->gap_max_mm, DYN_TABLE_ROLL_FREE);
+    if (!rc) rc = dyn_contact_table_build_part(&tab, g, -ymax, ymax, grid->step_mm, grid->rows_lo_mm, grid->rows_hi_mm, 0.0,
+                                                grid->gap_max_mm, DYN_TABLE_ROLL_FREE);
     if (!rc) {
         t->n = dyn_contact_table_size(tab);
         t->rows = malloc(t->n * sizeof *t->rows);

@@ -32,10 +32,11 @@ typedef enum {
  * gap_max_mm: candidates with a larger gap are not stored (e.g. 1 mm). */
 int dyn_contact_table_build(dyn_contact_table **out, const dyn_contact_geom *g, double y_min, double y_max,
                             double step, double yaw_rad, double gap_max_mm, dyn_table_mode mode);
-/* Part of that table: the grid rows i_lo..i_hi (y = y_min + i step) and the jump rows between them,
- * the same rows to the bit as the whole table's (every row is solved on its own). */
-int dyn_contact_table_build_rows(dyn_contact_table **out, const dyn_contact_geom *g, double y_min, double step,
-                                 size_t i_lo, size_t i_hi, double yaw, double gap_max, dyn_table_mode mode);
+/* Part of that table: its grid rows that bracket [y_lo, y_hi] (from the last at or below y_lo to the
+ * first at or above y_hi, within the grid) and the jump rows between them, the same rows to the bit
+ * as the whole table's (every row is solved on its own). */
+int dyn_contact_table_build_part(dyn_contact_table **out, const dyn_contact_geom *g, double y_min, double y_max,
+                                 double step, double y_lo, double y_hi, double yaw, double gap_max, dyn_table_mode mode);
 void dyn_contact_table_free(dyn_contact_table *t);
 size_t dyn_contact_table_size(const dyn_contact_table *t);
 const dyn_contact_row *dyn_contact_table_row(const dyn_contact_table *t, size_t i);
