@@ -1,17 +1,15 @@
 /* Rigid wheel–rail contact geometry: contact locus, gap minima, rigid wheelset position
  * (see dyn/contact.h). */
-#define _DEFAULT_SOURCE /* madvise's MADV_HUGEPAGE (Linux) beside the project's _POSIX_C_SOURCE */
 #include "dyn/contact.h"
 
+#include "big_array.h"
 #include "contact_impl.h"
 #include "dyn/error.h"
 
 #include <math.h>
-#include <pthread.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/mman.h>
 
 #define WHEEL_STEP_MM 0.2   /* sampling of the wheel profile for the coarse gap scan (minima refined) */
 #define RAIL_TABLE_STEP_MM 0.01
@@ -638,7 +636,7 @@ struct dyn_gap_field {
     size_t ny;
     size_t ns[2];
     double *g0[2]; /* [ny][ns] gaps of the level wheelset at z_axle = -r0 */
-    size_t g0_bytes[2]; /* their allocation (field_array) */
+    size_t g0_bytes[2]; /* their allocation (dyn_big_array_alloc) */
     size_t *win[2]; /* [ny][2] samples [lo, hi) that can touch: gap within WINDOW_MM of the row's minimum */
     double *u[2];  /* signed lateral arm of each wheel sample, mm */
     double *vk[2]; /* response of each sample's stored gap to the pose's vertical terms: 1, or on a
@@ -738,74 +736,9 @@ static void block_range(const double *v, size_t n, size_t b, double *lo, double 
     *lo = l, *hi = h;
 }
 
-/* The gap arrays are large (about 9 MB per side on a 14 mm table) and read a row here and a row
- * there. A fresh page costs a fault (about 9 us per 4 KiB page on the project's machines: a fresh
- * 18 MB array 42 ms, most of a field's build) and the kernel's zeroing of it, so the arrays are
- * asked for in transparent huge pages where the system has them (Linux, THP in madvise mode;
- * elsewhere a plain aligned allocation), and freed arrays are kept for the next fields (a campaign
- * builds fields of about the same sizes step after step): up to FIELD_POOL_BYTES, reused for a
- * request of at least FIELD_POOL_FIT of their size. Each field writes every element of its arrays,
- * so a reused array gives the same field to the bit. */
-#define FIELD_HUGE_PAGE (2u << 20)
-#define FIELD_POOL 32
-#define FIELD_POOL_BYTES ((size_t)256 << 20)
-#define FIELD_POOL_FIT 0.8
-static struct {
-    pthread_mutex_t mu;
-    void *p[FIELD_POOL];
-    size_t bytes[FIELD_POOL];
-    size_t n, total;
-} field_pool = {PTHREAD_MUTEX_INITIALIZER, {NULL}, {0}, 0, 0};
-
-static void pool_remove(size_t k, void **p, size_t *bytes) /* (under the mutex) */
-{
-    *p = field_pool.p[k], *bytes = field_pool.bytes[k];
-    field_pool.total -= *bytes;
-    field_pool.n--;
-    field_pool.p[k] = field_pool.p[field_pool.n], field_pool.bytes[k] = field_pool.bytes[field_pool.n];
-}
-
-static void *field_array(size_t bytes, size_t *got)
-{
-    *got = bytes;
-    if (bytes < FIELD_HUGE_PAGE) return malloc(bytes);
-    /* whole huge pages: the next step's field, of a few samples more or less, fits the same array */
-    bytes = (bytes + FIELD_HUGE_PAGE - 1) / FIELD_HUGE_PAGE * FIELD_HUGE_PAGE;
-    *got = bytes;
-    void *p = NULL, *stale[FIELD_POOL];
-    size_t n_stale = 0, unused;
-    pthread_mutex_lock(&field_pool.mu);
-    size_t best = field_pool.n;
-    for (size_t k = 0; k < field_pool.n; k++)
-        if (field_pool.bytes[k] >= bytes && FIELD_POOL_FIT * (double)field_pool.bytes[k] <= (double)bytes &&
-            (best == field_pool.n || field_pool.bytes[k] < field_pool.bytes[best]))
-            best = k;
-    if (best < field_pool.n) pool_remove(best, &p, got);
-    else /* a miss: the smaller arrays are of profiles that grew since, let them go */
-        for (size_t k = field_pool.n; k-- > 0;)
-            if (field_pool.bytes[k] < bytes) pool_remove(k, &stale[n_stale++], &unused);
-    pthread_mutex_unlock(&field_pool.mu);
-    for (size_t k = 0; k < n_stale; k++) free(stale[k]);
-    if (p) return p;
-    if (posix_memalign(&p, FIELD_HUGE_PAGE, bytes)) return NULL;
-#ifdef MADV_HUGEPAGE
-    (void)madvise(p, bytes, MADV_HUGEPAGE); /* advice only: the array is the same without it */
-#endif
-    return p;
-}
-
-static void field_array_free(void *p, size_t bytes)
-{
-    if (!p) return;
-    if (bytes >= FIELD_HUGE_PAGE) {
-        pthread_mutex_lock(&field_pool.mu);
-        int kept = field_pool.n < FIELD_POOL && field_pool.total + bytes <= FIELD_POOL_BYTES;
-        if (kept) field_pool.p[field_pool.n] = p, field_pool.bytes[field_pool.n++] = bytes, field_pool.total += bytes;
-        pthread_mutex_unlock(&field_pool.mu);
-        if (kept) return;
-    }
-    free(p);
-}
+/* The gap arrays are large (about 9 MB per side on a 14 mm table) and fresh pages cost their faults
+ * and the kernel's zeroing, most of a field's build: they come from big_array.c (huge pages, reused
+ * from field to field). Each field writes every element, so a reused array gives the same field. */
 
 int dyn_gap_field_create(dyn_gap_field **out, const dyn_contact_geom *g, double y_max, double dy)
 {
@@ -819,7 +752,7 @@ int dyn_gap_field_create(dyn_gap_field **out, const dyn_contact_geom *g, double 
     for (int side = 0; side < 2 && rc == 0; side++) {
         const wheel_samples *w = &g->ws[side];
         f->ns[side] = w->n;
-        f->g0[side] = field_array(f->ny * w->n * sizeof(double), &f->g0_bytes[side]);
+        f->g0[side] = dyn_big_array_alloc(f->ny * w->n * sizeof(double), &f->g0_bytes[side]);
         f->u[side] = malloc(w->n * sizeof(double));
         f->vk[side] = malloc(w->n * sizeof(double));
         f->ds[side] = malloc(w->n * sizeof(double));
@@ -879,7 +812,7 @@ void dyn_gap_field_free(dyn_gap_field *f)
 {
     if (!f) return;
     for (int s = 0; s < 2; s++) {
-        field_array_free(f->g0[s], f->g0_bytes[s]), free(f->u[s]), free(f->vk[s]), free(f->ds[s]), free(f->ca[s]), free(f->win[s]);
+        dyn_big_array_free(f->g0[s], f->g0_bytes[s]), free(f->u[s]), free(f->vk[s]), free(f->ds[s]), free(f->ca[s]), free(f->win[s]);
         free(f->bmin[s]), free(f->bu_lo[s]), free(f->bu_hi[s]);
     }
     free(f);
