@@ -266,25 +266,23 @@ typedef struct {
     double t, h, A, B;
 } spline_pos;
 
-static spline_pos spline_locate(const dyn_profile *p, double t, size_t *hint)
+static inline void spline_locate(const dyn_profile *p, double t, size_t *hint, spline_pos *q)
 {
-    spline_pos q;
-    q.t = clamp_arc(p, t);
-    q.i = hint && *hint < p->n - 1 ? find_interval_near(p, q.t, *hint) : find_interval(p, q.t);
-    if (hint) *hint = q.i;
-    q.h = p->s[q.i + 1] - p->s[q.i];
-    q.A = (p->s[q.i + 1] - q.t) / q.h, q.B = 1.0 - q.A;
-    return q;
+    q->t = clamp_arc(p, t);
+    q->i = hint && *hint < p->n - 1 ? find_interval_near(p, q->t, *hint) : find_interval(p, q->t);
+    if (hint) *hint = q->i;
+    q->h = p->s[q->i + 1] - p->s[q->i];
+    q->A = (p->s[q->i + 1] - q->t) / q->h, q->B = 1.0 - q->A;
 }
 
-static double spline_val(const double *v, const double *m, const spline_pos *q)
+static inline double spline_val(const double *v, const double *m, const spline_pos *q)
 {
     size_t i = q->i;
     double A = q->A, B = q->B, h = q->h;
     return A * v[i] + B * v[i + 1] + ((A * A * A - A) * m[i] + (B * B * B - B) * m[i + 1]) * h * h / 6.0;
 }
 
-static double spline_d1(const double *v, const double *m, const spline_pos *q)
+static inline double spline_d1(const double *v, const double *m, const spline_pos *q)
 {
     size_t i = q->i;
     double A = q->A, B = q->B, h = q->h;
@@ -293,7 +291,8 @@ static double spline_d1(const double *v, const double *m, const spline_pos *q)
 
 static int eval_at(const dyn_profile *p, double t, size_t *hint, dyn_profile_point *out)
 {
-    spline_pos q = spline_locate(p, t, hint);
+    spline_pos q;
+    spline_locate(p, t, hint, &q);
     double d1y = spline_d1(p->y, p->my, &q), d1z = spline_d1(p->z, p->mz, &q);
     double d2y = q.A * p->my[q.i] + q.B * p->my[q.i + 1], d2z = q.A * p->mz[q.i] + q.B * p->mz[q.i + 1];
     double sp = hypot(d1y, d1z);
@@ -308,7 +307,8 @@ static int eval_at(const dyn_profile *p, double t, size_t *hint, dyn_profile_poi
 
 void dyn_profile_eval_y_near(const dyn_profile *p, double t, size_t *hint, double *y, double *ty)
 {
-    spline_pos q = spline_locate(p, t, hint);
+    spline_pos q;
+    spline_locate(p, t, hint, &q);
     double d1y = spline_d1(p->y, p->my, &q), d1z = spline_d1(p->z, p->mz, &q);
     *y = spline_val(p->y, p->my, &q);
     *ty = d1y / hypot(d1y, d1z);
