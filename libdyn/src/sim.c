@@ -128,7 +128,7 @@ typedef struct {
  * unchanged and replay the load instead of the creep forces of every zone. */
 #define WHEEL_KEY_N 19
 
-#define STRIPS_MAX_STEP_M 1.0 /* the strip law's largest solver step, as travel [m] (dyn_sim_run) */
+#define MAX_STEP_TRAVEL_M 1.0 /* the largest solver step, as travel [m] (dyn_sim_run) */
 typedef struct {
     const sim_table *tb;
     double key[WHEEL_KEY_N];
@@ -1534,12 +1534,14 @@ int dyn_sim_run(dyn_sim *S, dyn_sim_callback cb, void *user)
      * of 3 kN from sample to sample, 8x the steps). CVODE's stability limit detection lowers the order
      * when it sees that happen. */
     CVodeSetStabLimDet(S->cv, SUNTRUE);
-    /* With the strip law the load is so smooth on tangent track that CVODE's steps grew to 25 s and
-     * passed over a whole 100 m curve (metro, 20 km/h): its steps are kept to STRIPS_MAX_STEP_M of
-     * travel unless the case sets h_max_s. (The zones' law, whose steps stay short, is left as it
-     * was: 1 m there moves every result in the last digits.) */
+    /* Where the solution is steady (tangent track, no irregularities) CVODE's steps grow without
+     * bound, and a step that ends beyond a curve passes over it: the error test sees the same steady
+     * state at both ends. With the strip law the steps grew to 25 s and passed over a whole 100 m
+     * curve (metro, 20 km/h); with the zones' law the same happened at a 3x looser atol_mm (3e-3:
+     * 60 steps for 58 s, max Y/Q 0.03 against 0.59, docs/performance.md). So every run's step is
+     * kept to MAX_STEP_TRAVEL_M of travel unless the case sets h_max_s. */
     if (S->opt.h_max_s > 0) CVodeSetMaxStep(S->cv, S->opt.h_max_s);
-    else if (S->opt.normal_law == DYN_NORMAL_STRIPS) CVodeSetMaxStep(S->cv, STRIPS_MAX_STEP_M * 1000.0 / S->V0);
+    else CVodeSetMaxStep(S->cv, MAX_STEP_TRAVEL_M * 1000.0 / S->V0);
     CVodeSetMaxNumSteps(S->cv, S->opt.max_steps > 0 ? S->opt.max_steps : 20000);
     if (S->opt.max_nonlin_iters > 0) CVodeSetMaxNonlinIters(S->cv, S->opt.max_nonlin_iters);
     if (S->opt.newton_conv_coef > 0) CVodeSetNonlinConvCoef(S->cv, S->opt.newton_conv_coef);

@@ -186,6 +186,29 @@ python3 -c 'import sys; t=float(sys.argv[1]); sys.exit(0 if abs(t - 3/(50/3.6)) 
     ko "second run did not replace the output (sim_time_s $t, expected $(python3 -c 'print(3/(50/3.6))'))"
 [ "$(ls -d "$rep"* | wc -l)" -eq 1 ] && ok || ko "leftovers beside $rep: $(ls -d "$rep"*)"
 
+# The whole metro-r100 run (100 m of steady tangent before the curve) at a 3x looser absolute tolerance:
+# the leading outer wheel still runs in flange contact through the curve body. Without the solver's step
+# limit its steps grew on the tangent until one passed over the whole curve (60 steps for 58 s, the
+# vehicle centred and no curving force: Y/Q 0.03 everywhere).
+loose="$tmp/metro-loose.yaml"
+printf 'include: %s\nname: metro-r100-loose\nsolver:\n  rtol: 1.0e-4\n  atol_mm: 3.0e-3\n' \
+    "$RW_SOURCE_DIR/missions/cases/metro-r100.yaml" >"$loose"
+if "$RAILWEAR" sim "$loose" --out "$tmp/loose" >/dev/null 2>"$tmp/loose.stderr"; then
+    ok
+    python3 - "$tmp/loose/timeseries.csv.gz" <<'PYEOF' && ok || ko "metro-r100 at atol 3e-3 mm: no flange contact in the curve body"
+import csv, gzip, sys
+with gzip.open(sys.argv[1], "rt") as fh:
+    rows = list(csv.reader(fh))
+idx = {h: i for i, h in enumerate(rows[0])}
+body = [r for r in rows[1:] if 135.0 <= float(r[idx["ws0_s_m"]]) <= 215.0]
+fl = sum(int(float(r[idx["ws0L_flange"]])) for r in body)
+print("metro-r100 at atol 3e-3 mm: leading outer wheel flange flag on %d of %d curve-body samples" % (fl, len(body)))
+sys.exit(0 if len(body) >= 100 and fl >= 0.8 * len(body) else 1)
+PYEOF
+else
+    ko "metro-r100 at atol 3e-3 mm: exit $?: $(head -c 600 "$tmp/loose.stderr")"
+fi
+
 n=$(ls "$RW_SOURCE_DIR"/missions/cases/*.yaml | wc -l)
 [ "$n" -ge 4 ] && ok || ko "only $n shipped cases"
 echo "$pass passed, $fail failed"
