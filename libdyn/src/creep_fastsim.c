@@ -39,7 +39,7 @@ static int fastsim_solve(const dyn_creep_input *in, const dyn_creep_options *opt
     const double Lw = snorm > 0.0
                           ? (fabs(in->xi) * L1 + fabs(in->eta) * L2 + c * fabs(in->phi) * L3) / snorm
                           : L1;
-    const double dy = 2.0 * b / ny, inv_a2 = 1.0 / (a * a);
+    const double dy = 2.0 * b / ny, inv_a2 = 1.0 / (a * a), VLw = V * Lw;
 
     /* Discrete normal force of the unit-scaled parabola: sum over strips of
      * (1/a^2) sum_i (a_j^2 - x_i^2) dx dy = (4 a_j^3/3 + a_j dx^2/6) dy / a^2 (midpoint rule). */
@@ -58,6 +58,7 @@ static int fastsim_solve(const dyn_creep_input *in, const dyn_creep_options *opt
         const double aj = a * sqrt(1.0 - (y / b) * (y / b)), aj2 = aj * aj;
         const double dx = 2.0 * aj / nx, area = dx * dy;
         const double rx = gx - gs * y + in->chi * y * y / L1; /* constant along the strip */
+        const double wx = V * (in->xi - in->phi * y + in->chi * y * y); /* rigid slip along the strip */
         double px = 0.0, py = 0.0, xprev = aj, sfx = 0.0, sfy = 0.0;
         for (int i = 0; i < nx; i++) {
             const double xc = aj - (i + 0.5) * dx, h = xprev - xc;
@@ -96,9 +97,10 @@ static int fastsim_solve(const dyn_creep_input *in, const dyn_creep_options *opt
                 e->px = px;
                 e->py = py;
                 e->slip = slip;
-                e->sx = V * Lw * vx / h;
-                e->sy = V * Lw * vy / h;
-                e->wx = V * (in->xi - in->phi * y + in->chi * y * y);
+                /* (vx = vy = 0 outside sliding elements: the quotients are 0, not computed) */
+                e->sx = vx != 0.0 ? VLw * vx / h : 0.0;
+                e->sy = vy != 0.0 ? VLw * vy / h : 0.0;
+                e->wx = wx;
                 e->wy = V * (in->eta + in->phi * xc);
             }
             xprev = xc;

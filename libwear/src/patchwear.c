@@ -25,23 +25,34 @@ int wear_patch_field(const wear_law *law, const wear_law_params *prm, const wear
     if (o.pressure == WEAR_PRESSURE_HERTZ && !(a > 0 && b > 0 && N > 0))
         return dyn_error_set(DYN_EINVAL, NULL, 0, "patch wear: Hertz pressure needs a, b, N > 0");
     memset(out, 0, sizeof *out);
-    /* Hertz pressure shape, scaled so that the discrete normal force is N */
+    /* Hertz pressure shape, scaled so that the discrete normal force is N; each element's shape is
+     * kept for the loop below (a patch's elements fit the stack unless the grid is unusually fine) */
+    enum { SHAPE_STACK_N = 1024 };
+    double shape_stack[SHAPE_STACK_N], *shape = NULL;
     double hscale = 1.0;
     if (o.pressure == WEAR_PRESSURE_HERTZ) {
+        shape = n <= SHAPE_STACK_N ? shape_stack : malloc(n * sizeof *shape);
+        if (!shape) return dyn_error_set(DYN_ENOMEM, NULL, 0, "patch wear: out of memory");
         double sum = 0;
         for (size_t i = 0; i < n; i++) {
             double u = 1.0 - el[i].x * el[i].x / (a * a) - el[i].y * el[i].y / (b * b);
-            sum += (u > 0 ? sqrt(u) : 0.0) * el[i].area;
+            shape[i] = u > 0 ? sqrt(u) : 0.0;
+            sum += shape[i] * el[i].area;
         }
-        if (!(sum > 0)) return dyn_error_set(DYN_EINPUT, NULL, 0, "patch wear: field has no area inside the ellipse");
+        if (!(sum > 0)) {
+            if (shape != shape_stack) free(shape);
+            return dyn_error_set(DYN_EINPUT, NULL, 0, "patch wear: field has no area inside the ellipse");
+        }
         hscale = N / sum;
     }
     for (size_t i = 0; i < n;) {
         size_t j = i;
         double tol = 1e-9 * (fabs(el[i].y) + b + 1.0);
         while (j < n && fabs(el[j].y - el[i].y) <= tol) j++;
-        if (out->nstrips >= WEAR_MAX_STRIPS)
-            return dyn_error_set(DYN_EINVAL, NULL, 0, "patch wear: more than %d strips", WEAR_MAX_STRIPS);
+        if (out->nstrips >= WEAR_MAX_STRIPS) {
+            rc = dyn_error_set(DYN_EINVAL, NULL, 0, "patch wear: more than %d strips", WEAR_MAX_STRIPS);
+            break;
+        }
         wear_strip *st = &out->strip[out->nstrips++];
         double dx = j - i >= 2 ? fabs(el[i].x - el[i + 1].x) : sqrt(el[i].area);
         st->y = el[i].y;
@@ -50,20 +61,21 @@ int wear_patch_field(const wear_law *law, const wear_law_params *prm, const wear
         for (size_t k = i; k < j; k++) {
             const dyn_creep_element *e = &el[k];
             out->area_mm2 += e->area;
+            if (!e->slip) { /* adhesion: no sliding, no wear */
+                out->area_none += e->area;
+                continue;
+            }
             wear_point pt = {e->p, e->px, e->py, 0.0, 0.0, V};
             if (o.pressure == WEAR_PRESSURE_HERTZ) {
-                double u = 1.0 - e->x * e->x / (a * a) - e->y * e->y / (b * b);
-                pt.p = hscale * (u > 0 ? sqrt(u) : 0.0);
+                pt.p = hscale * shape[k];
                 double f = e->p > 0 ? pt.p / e->p : 0.0;
                 pt.tx *= f, pt.ty *= f;
             }
-            if (e->slip) {
-                if (o.slip == WEAR_SLIP_RIGID) pt.vx = e->wx, pt.vy = e->wy;
-                else pt.vx = e->sx, pt.vy = e->sy;
-            }
+            if (o.slip == WEAR_SLIP_RIGID) pt.vx = e->wx, pt.vy = e->wy;
+            else pt.vx = e->sx, pt.vy = e->sy;
             double rate = 0;
             int reg = -1;
-            if (e->slip && (rc = law->local(prm, &pt, &rate, &reg))) return rc;
+            if ((rc = law->local(prm, &pt, &rate, &reg))) break;
             double dq = rate * e->area / V;
             st->q += dq;
             if (reg >= 0 && reg < WEAR_MAX_REGIMES && rate > 0) {
@@ -73,9 +85,12 @@ int wear_patch_field(const wear_law *law, const wear_law_params *prm, const wear
                 out->area_none += e->area;
             }
         }
+        if (rc) break;
         out->volume_mm3_per_mm += st->q;
         i = j;
     }
+    if (shape != shape_stack) free(shape);
+    if (rc) return rc;
     out->mass_ug_per_m = out->volume_mm3_per_mm * 1e3 * prm->density_kg_mm3 * 1e9;
     if (out->area_mm2 > 0)
         for (int r = 0; r < WEAR_MAX_REGIMES; r++) out->regime_area[r] /= out->area_mm2;
