@@ -147,7 +147,9 @@ static int fastsim_solve(const dyn_creep_input *in, const dyn_creep_options *opt
             fs_strip *t = &st[q];
             for (int i = 0; i < nx; i++) {
                 int slip;
-                double m = pair ? (slip = sl[q][i], mz[q][i]) : strip_element(&P, t, i, elem ? elem + k + (size_t)i : NULL, &slip);
+                double m;
+                if (pair) slip = sl[q][i], m = mz[q][i]; /* (marched above) */
+                else m = strip_element(&P, t, i, elem ? elem + k + (size_t)i : NULL, &slip);
                 if (slip) aslip += t->area;
                 Mz += m;
             }
