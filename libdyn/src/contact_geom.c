@@ -860,9 +860,11 @@ static void emit_zone(const zone_ctx *c, size_t lo, size_t hi, double w, dyn_gap
      * the sampling a sharp and a flat one differ in their refinement, and taking the deepest sample's
      * made the depth jump by 0.6 um when they swapped (test_gap_field, 0.7 mm waves). */
     size_t deep = lo;
-    double depth = 0;
+    double depth = 0, strip = 0;
     for (size_t q = lo; q <= hi; q++) {
         double gq = gap[q];
+        /* (also the zone's share of the strip law's load, below) */
+        if (gq < 0) strip += c->ds_w[q] * c->ca_w[q] * -gq;
         if (gq == HUGE_VAL || (q > lo && gap[q - 1] < gq) || (q < hi && gap[q + 1] < gq)) continue;
         double d = -gq;
         if (q > 0 && q + 1 < c->n && gap[q - 1] != HUGE_VAL && gap[q + 1] != HUGE_VAL) {
@@ -872,12 +874,9 @@ static void emit_zone(const zone_ctx *c, size_t lo, size_t hi, double w, dyn_gap
         if (d > depth) depth = d, deep = q;
     }
     if (!(depth > 0)) return;
-    /* Kik-Piotrowski centre of the virtual penetration eps*depth within the zone */
-    double cut = -(1.0 - eps) * depth, sw = 0, ss = 0;
-    for (size_t q = lo; q <= hi; q++)
-        if (gap[q] < cut) sw += cut - gap[q], ss += (cut - gap[q]) * s_w[q];
-    double sref = sw > 0 ? ss / sw : s_w[deep];
-    /* Lateral half-width of the virtual-penetration zone: half the length under the cut, each
+    /* Kik-Piotrowski centre of the virtual penetration eps*depth within the zone (sw, ss), and in
+     * the same pass the zone's half-width (under). Lateral half-width of the virtual-penetration
+     * zone: half the length under the cut, each
      * stretch of it (the gap linear between samples) counted by how far it is under: fully from
      * ZONE_RAMP eps delta below the cut on, in proportion above that. Divided by what a parabola
      * g = B s^2 - delta gives (ZONE_RAMP_PARABOLA of its length), it is exact for a Hertzian zone
@@ -888,19 +887,21 @@ static void emit_zone(const zone_ctx *c, size_t lo, size_t hi, double w, dyn_gap
      * wheels: the wheelset bounced off the flange at every affordable solver step). Nor is it the
      * span from the first to the last sample under the cut (a shallower basin's bottom dipping below
      * the cut would add the whole stretch to it). */
+    double cut = -(1.0 - eps) * depth, sw = 0, ss = 0;
     double under = 0, ramp = ZONE_RAMP * eps * depth;
-    for (size_t q = lo; q < hi && ramp > 0; q++) {
-        double ga = gap[q], gb = gap[q + 1], ds = s_w[q + 1] - s_w[q];
+    for (size_t q = lo; q <= hi; q++) {
+        double ga = gap[q];
+        if (ga < cut) sw += cut - ga, ss += (cut - ga) * s_w[q];
+        if (q == hi || !(ramp > 0)) continue;
+        double gb = gap[q + 1], ds = s_w[q + 1] - s_w[q];
         if (ga == HUGE_VAL || gb == HUGE_VAL || (ga >= cut && gb >= cut)) continue;
         double ha = cut - ga, hb = cut - gb;
         under += ha >= ramp && hb >= ramp ? ds : ds * ramp_mean(ha, hb, ramp); /* (most stretches: fully) */
     }
+    double sref = sw > 0 ? ss / sw : s_w[deep];
     double half_w = 0.5 * under / ZONE_RAMP_PARABOLA;
-    /* the zone's share of the strip law's load (dyn_gap_field_strips, here on the rows' linear
+    /* strip: the zone's share of the strip law's load (dyn_gap_field_strips, here on the rows' linear
      * interpolation): every overlapping sample, its arc length times its normal approach */
-    double strip = 0;
-    for (size_t q = lo; q <= hi; q++)
-        if (gap[q] < 0) strip += c->ds_w[q] * c->ca_w[q] * -gap[q];
     dyn_gap_zone *z = &zones[(*n_zones)++];
     z->strip_mm2 = strip;
     spline_hints h = {c->iv_w[deep], SIZE_MAX};
