@@ -976,6 +976,14 @@ static int field_window(const dyn_gap_field *f, int side, double y, double z_axl
     return 0;
 }
 
+/* A window sample's gap at the pose: the rows' stored gaps ga, gb interpolated at fr, less its
+ * vertical terms; HUGE_VAL where either row has no rail. */
+static inline double window_gap(double ga, double gb, double fr, double vk, double u, double dz, double roll,
+                                double rail_dz)
+{
+    return (ga == HUGE_VAL || gb == HUGE_VAL) ? HUGE_VAL : ga + fr * (gb - ga) - vk * (dz + u * roll - rail_dz);
+}
+
 int dyn_gap_field_zones(const dyn_gap_field *f, int side, double y, double z_axle, double roll, double rail_dz,
                         double eps, double prom_mm, dyn_gap_zone *zones, int max_zones, int *n_zones)
 {
@@ -1011,10 +1019,11 @@ int dyn_gap_field_zones(const dyn_gap_field *f, int side, double y, double z_axl
         double ma = bmin_a[blk], mb = bmin_b[blk], low = ma < mb ? ma : mb;
         double lift = block_lift(f, side, blk, dz, roll, rail_dz);
         int skip = clear[blk - b0] = end - i > 2 && low - (lift > 0 ? lift : 0.0) > 1e-9;
-        for (size_t q = i; q < end; q += skip ? end - i - 1 : 1) {
-            double ga = a[q], gb = b[q];
-            gap[q] = (ga == HUGE_VAL || gb == HUGE_VAL) ? HUGE_VAL
-                                                        : ga + fr * (gb - ga) - vk[q] * (dz + u[q] * roll - rail_dz);
+        if (skip) { /* the end samples only */
+            gap[i] = window_gap(a[i], b[i], fr, vk[i], u[i], dz, roll, rail_dz);
+            gap[end - 1] = window_gap(a[end - 1], b[end - 1], fr, vk[end - 1], u[end - 1], dz, roll, rail_dz);
+        } else {
+            for (size_t q = i; q < end; q++) gap[q] = window_gap(a[q], b[q], fr, vk[q], u[q], dz, roll, rail_dz);
         }
         i = end;
     }
