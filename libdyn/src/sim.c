@@ -1628,6 +1628,10 @@ int dyn_sim_run(dyn_sim *S, dyn_sim_callback cb, void *user)
         if (smp->s_m * 1000.0 >= S->s_end_mm) break;
         if (S->opt.t_max_s > 0 && tout >= S->opt.t_max_s) break;
         S->sum.sim_time_s = tout;
+        /* free speed: a vehicle faster than at the start would cover more than MAX_STEP_TRAVEL_M in a
+         * step of the initial limit; the limit follows the speed (never looser than at the start) */
+        if (S->iV >= 0 && !(S->opt.h_max_s > 0))
+            CVodeSetMaxStep(S->cv, MAX_STEP_TRAVEL_M * 1000.0 / fmax(S->V0, yy[S->iV]));
     }
     S->sum.sim_time_s = t;
     free(R);

@@ -77,7 +77,7 @@ typedef struct {
     double atol_mm;          /* absolute tolerance on displacements [mm] (1e-3); angles use atol_mm/1000
                                 rad; velocities 1000x the value per second for the wheelset vertical/roll
                                 and the flexible rails (modes of 150 Hz..1 kHz), 10x for the others */
-    double h_max_s;          /* maximum step [s] (0: 1 m of travel at the initial speed) */
+    double h_max_s;          /* maximum step [s] (0: 1 m of travel at the initial speed, or the current one if faster) */
     int max_order;           /* BDF order limit 1..5 (default 2: orders 3-5 are not A-stable, see docs/performance.md) */
     dyn_jacobian_mode jacobian;
     long max_steps;          /* per output interval (default 20000) */
