@@ -1430,6 +1430,12 @@ static int fail_numeric(dyn_sim *S, int flag, double t)
                          k >= 0 ? S->names[k] : "?", k >= 0 ? yy[k] : 0.0, S->rhs_msg[0] ? "; " : "", S->rhs_msg);
 }
 
+/* The solver's largest step: the case's h_max_s, else MAX_STEP_TRAVEL_M of travel at speed V [mm/s]. */
+static void set_max_step(dyn_sim *S, double V)
+{
+    CVodeSetMaxStep(S->cv, S->opt.h_max_s > 0 ? S->opt.h_max_s : MAX_STEP_TRAVEL_M * 1000.0 / V);
+}
+
 int dyn_sim_run(dyn_sim *S, dyn_sim_callback cb, void *user)
 {
     if (!S) return dyn_error_set(DYN_EINVAL, NULL, 0, "dyn_sim_run: NULL");
@@ -1540,8 +1546,7 @@ int dyn_sim_run(dyn_sim *S, dyn_sim_callback cb, void *user)
      * curve (metro, 20 km/h); with the zones' law the same happened at a 3x looser atol_mm (3e-3:
      * 60 steps for 58 s, max Y/Q 0.03 against 0.59, docs/performance.md). So every run's step is
      * kept to MAX_STEP_TRAVEL_M of travel unless the case sets h_max_s. */
-    if (S->opt.h_max_s > 0) CVodeSetMaxStep(S->cv, S->opt.h_max_s);
-    else CVodeSetMaxStep(S->cv, MAX_STEP_TRAVEL_M * 1000.0 / S->V0);
+    set_max_step(S, S->V0);
     CVodeSetMaxNumSteps(S->cv, S->opt.max_steps > 0 ? S->opt.max_steps : 20000);
     if (S->opt.max_nonlin_iters > 0) CVodeSetMaxNonlinIters(S->cv, S->opt.max_nonlin_iters);
     if (S->opt.newton_conv_coef > 0) CVodeSetNonlinConvCoef(S->cv, S->opt.newton_conv_coef);
@@ -1630,8 +1635,7 @@ int dyn_sim_run(dyn_sim *S, dyn_sim_callback cb, void *user)
         S->sum.sim_time_s = tout;
         /* free speed: a vehicle faster than at the start would cover more than MAX_STEP_TRAVEL_M in a
          * step of the initial limit; the limit follows the speed (never looser than at the start) */
-        if (S->iV >= 0 && !(S->opt.h_max_s > 0))
-            CVodeSetMaxStep(S->cv, MAX_STEP_TRAVEL_M * 1000.0 / fmax(S->V0, yy[S->iV]));
+        if (S->iV >= 0) set_max_step(S, fmax(S->V0, yy[S->iV]));
     }
     S->sum.sim_time_s = t;
     free(R);
