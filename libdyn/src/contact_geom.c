@@ -849,55 +849,94 @@ static double ramp_mean(double ha, double hb, double ramp)
     return sum / (hb - ha);
 }
 
-static void emit_zone(const zone_ctx *c, size_t lo, size_t hi, double w, dyn_gap_zone *zones, int *n_zones)
+/* A segment [lo, hi] of the gap window, its weight and the sums that make it a zone (emit_zone). The
+ * sums run over the samples in window order, so a segment that extends another of the same first
+ * basin continues that one's sums instead of starting again (segment_extend, segment_finish): a run
+ * of 8 groups of basins has 36 segments, and on worn treads their samples were summed 15 times. The
+ * sums are the same to the bit as one pass over [lo, hi], because each is added to in the same order;
+ * the only sample whose terms depend on the segment's end is its last one (no right neighbour), and
+ * an inner basin's end is a local maximum of the gap, which is never a local minimum. */
+typedef struct {
+    size_t lo, hi, deep;
+    double w;
+    double depth, strip;     /* the deepest refined local minimum; the strip law's share */
+    double cut_depth;        /* the depth the cut sums below were taken with (NAN: none yet) */
+    size_t cut_hi;           /* the sums below cover [lo, cut_hi] (the stretch beyond cut_hi not yet) */
+    double sw, ss, under;    /* Kik-Piotrowski weights below the cut, and the length under it */
+} zone_segment;
+
+static void segment_begin(zone_segment *z, size_t lo)
 {
-    const double *gap = c->gap, *s_w = c->s_w;
-    double eps = c->eps;
-    /* Depth: the deepest of the segment's local minima, each refined by the parabola through its
-     * sample and the two neighbours, so the overlap varies smoothly with the pose instead of kinking
-     * whenever the deepest sample changes (which would cripple the integrator's step size). The
-     * largest refined depth, not the deepest sample's: where two basins' bottoms are level within
-     * the sampling a sharp and a flat one differ in their refinement, and taking the deepest sample's
-     * made the depth jump by 0.6 um when they swapped (test_gap_field, 0.7 mm waves). */
-    size_t deep = lo;
-    double depth = 0, strip = 0;
-    for (size_t q = lo; q <= hi; q++) {
+    *z = (zone_segment){.lo = lo, .hi = lo, .deep = lo, .cut_depth = NAN};
+    z->hi = SIZE_MAX; /* nothing summed yet */
+}
+
+/* Depth: the deepest of the segment's local minima, each refined by the parabola through its sample
+ * and the two neighbours, so the overlap varies smoothly with the pose instead of kinking whenever the
+ * deepest sample changes (which would cripple the integrator's step size). The largest refined depth,
+ * not the deepest sample's: where two basins' bottoms are level within the sampling a sharp and a flat
+ * one differ in their refinement, and taking the deepest sample's made the depth jump by 0.6 um when
+ * they swapped (test_gap_field, 0.7 mm waves). Extends the segment's depth and strip sums to hi. */
+static void segment_extend(const zone_ctx *c, zone_segment *z, size_t hi)
+{
+    const double *gap = c->gap;
+    size_t lo = z->lo;
+    for (size_t q = z->hi == SIZE_MAX ? lo : z->hi + 1; q <= hi; q++) {
         double gq = gap[q];
         /* (also the zone's share of the strip law's load, below) */
-        if (gq < 0) strip += c->ds_w[q] * c->ca_w[q] * -gq;
+        if (gq < 0) z->strip += c->ds_w[q] * c->ca_w[q] * -gq;
         if (gq == HUGE_VAL || (q > lo && gap[q - 1] < gq) || (q < hi && gap[q + 1] < gq)) continue;
         double d = -gq;
         if (q > 0 && q + 1 < c->n && gap[q - 1] != HUGE_VAL && gap[q + 1] != HUGE_VAL) {
             double c2 = gap[q + 1] - 2 * gq + gap[q - 1], c1 = gap[q + 1] - gap[q - 1];
             if (c2 > 0) d = -(gq - c1 * c1 / (8 * c2));
         }
-        if (d > depth) depth = d, deep = q;
+        if (d > z->depth) z->depth = d, z->deep = q;
     }
-    if (!(depth > 0)) return;
-    /* Kik-Piotrowski centre of the virtual penetration eps*depth within the zone (sw, ss), and in
-     * the same pass the zone's half-width (under). Lateral half-width of the virtual-penetration
-     * zone: half the length under the cut, each
-     * stretch of it (the gap linear between samples) counted by how far it is under: fully from
-     * ZONE_RAMP eps delta below the cut on, in proportion above that. Divided by what a parabola
-     * g = B s^2 - delta gives (ZONE_RAMP_PARABOLA of its length), it is exact for a Hertzian zone
-     * and a flat-bottomed conformal zone keeps (nearly) its length; unlike the plain length under the
-     * cut it is continuous in the pose: on a conformal worn flange the gap is flat over millimetres,
-     * and when the cut reached that flat the length jumped by all of it within 10 nm of lateral
-     * shift, B fell and the flange load jumped by 25 kN (coach, R 400 m, the demo's 5 000 km
-     * wheels: the wheelset bounced off the flange at every affordable solver step). Nor is it the
-     * span from the first to the last sample under the cut (a shallower basin's bottom dipping below
-     * the cut would add the whole stretch to it). */
-    double cut = -(1.0 - eps) * depth, sw = 0, ss = 0;
-    double under = 0, ramp = ZONE_RAMP * eps * depth;
-    for (size_t q = lo; q <= hi; q++) {
+    z->hi = hi;
+}
+
+/* Kik-Piotrowski centre of the virtual penetration eps*depth within the zone (sw, ss), and in the same
+ * pass the zone's half-width (under). Lateral half-width of the virtual-penetration zone: half the
+ * length under the cut, each stretch of it (the gap linear between samples) counted by how far it is
+ * under: fully from ZONE_RAMP eps delta below the cut on, in proportion above that. Divided by what a
+ * parabola g = B s^2 - delta gives (ZONE_RAMP_PARABOLA of its length), it is exact for a Hertzian zone
+ * and a flat-bottomed conformal zone keeps (nearly) its length; unlike the plain length under the cut
+ * it is continuous in the pose: on a conformal worn flange the gap is flat over millimetres, and when
+ * the cut reached that flat the length jumped by all of it within 10 nm of lateral shift, B fell and
+ * the flange load jumped by 25 kN (coach, R 400 m, the demo's 5 000 km wheels: the wheelset bounced
+ * off the flange at every affordable solver step). Nor is it the span from the first to the last
+ * sample under the cut (a shallower basin's bottom dipping below the cut would add the whole stretch
+ * to it). Brings these sums to the segment's end; they start again when its depth has changed. */
+static void segment_finish(const zone_ctx *c, zone_segment *z)
+{
+    const double *gap = c->gap, *s_w = c->s_w;
+    double eps = c->eps, depth = z->depth;
+    double cut = -(1.0 - eps) * depth, ramp = ZONE_RAMP * eps * depth;
+    size_t q0 = z->cut_hi;
+    int fresh = !(z->cut_depth == depth); /* (NAN before the first call) */
+    if (fresh) z->sw = z->ss = z->under = 0, q0 = z->lo, z->cut_depth = depth;
+    else if (q0 == z->hi) return;
+    for (size_t q = q0; q <= z->hi; q++) {
         double ga = gap[q];
-        if (ga < cut) sw += cut - ga, ss += (cut - ga) * s_w[q];
-        if (q == hi || !(ramp > 0)) continue;
+        /* (when continuing, sample q0 has its own terms already and only its stretch is new) */
+        if ((fresh || q > q0) && ga < cut) z->sw += cut - ga, z->ss += (cut - ga) * s_w[q];
+        if (q == z->hi || !(ramp > 0)) continue;
         double gb = gap[q + 1], ds = s_w[q + 1] - s_w[q];
         if (ga == HUGE_VAL || gb == HUGE_VAL || (ga >= cut && gb >= cut)) continue;
         double ha = cut - ga, hb = cut - gb;
-        under += ha >= ramp && hb >= ramp ? ds : ds * ramp_mean(ha, hb, ramp); /* (most stretches: fully) */
+        z->under += ha >= ramp && hb >= ramp ? ds : ds * ramp_mean(ha, hb, ramp); /* (most stretches: fully) */
     }
+    z->cut_hi = z->hi;
+}
+
+static void emit_zone(const zone_ctx *c, const zone_segment *zs, dyn_gap_zone *zones, int *n_zones)
+{
+    const double *s_w = c->s_w;
+    double eps = c->eps, depth = zs->depth, w = zs->w;
+    size_t deep = zs->deep;
+    if (!(depth > 0)) return;
+    double sw = zs->sw, ss = zs->ss, under = zs->under, strip = zs->strip;
     double sref = sw > 0 ? ss / sw : s_w[deep];
     double half_w = 0.5 * under / ZONE_RAMP_PARABOLA;
     /* strip: the zone's share of the strip law's load (dyn_gap_field_strips, here on the rows' linear
@@ -941,12 +980,6 @@ static double kth_smallest(const double *v, int n, int k)
     }
     return sorted[k - 1];
 }
-
-/* A segment [lo, hi] of the gap window and its weight, before it becomes a zone. */
-typedef struct {
-    size_t lo, hi;
-    double w;
-} zone_segment;
 
 /* heaviest first; equal weights in window order (deterministic) */
 static int heavier_segment(const void *a, const void *b)
@@ -1105,9 +1138,15 @@ int dyn_gap_field_zones(const dyn_gap_field *f, int side, double y, double z_axl
         }
         for (int first = 0; first < nb; first++) {
             double w_left = first == 0 ? 1.0 : beta[first - 1];
+            zone_segment run; /* [blo[first], bhi[last]], extended basin by basin */
+            segment_begin(&run, blo[first]);
             for (int last = first; last < nb && w_left > 0 && nseg < MAX_SEGMENTS; last++) {
                 double w = w_left * (last == nb - 1 ? 1.0 : beta[last]);
-                if (w > 1e-9) seg[nseg++] = (zone_segment){blo[first], bhi[last], w};
+                segment_extend(&zc, &run, bhi[last]);
+                if (w > 1e-9) {
+                    if (run.depth > 0) segment_finish(&zc, &run);
+                    seg[nseg] = run, seg[nseg++].w = w;
+                }
                 if (last + 1 < nb) w_left *= 1.0 - beta[last];
             }
         }
@@ -1120,7 +1159,7 @@ int dyn_gap_field_zones(const dyn_gap_field *f, int side, double y, double z_axl
         qsort(seg, (size_t)nseg, sizeof seg[0], heavier_segment);
         nseg = max_zones;
     }
-    for (int q = 0; q < nseg; q++) emit_zone(&zc, seg[q].lo, seg[q].hi, seg[q].w, zones, n_zones);
+    for (int q = 0; q < nseg; q++) emit_zone(&zc, &seg[q], zones, n_zones);
     if (gap != stack) free(gap);
     if (clear != clear_stack) free(clear);
     return 0;
