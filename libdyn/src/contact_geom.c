@@ -917,16 +917,20 @@ static void segment_finish(const zone_ctx *c, zone_segment *z)
     int fresh = !(z->cut_depth == depth); /* (NAN before the first call) */
     if (fresh) z->sw = z->ss = z->under = 0, q0 = z->lo, z->cut_depth = depth;
     else if (q0 == z->hi) return;
-    for (size_t q = q0; q <= z->hi; q++) {
-        double ga = gap[q];
-        /* (when continuing, sample q0 has its own terms already and only its stretch is new) */
-        if ((fresh || q > q0) && ga < cut) z->sw += cut - ga, z->ss += (cut - ga) * s_w[q];
-        if (q == z->hi || !(ramp > 0)) continue;
-        double gb = gap[q + 1], ds = s_w[q + 1] - s_w[q];
-        if (ga == HUGE_VAL || gb == HUGE_VAL || (ga >= cut && gb >= cut)) continue;
-        double ha = cut - ga, hb = cut - gb;
-        z->under += ha >= ramp && hb >= ramp ? ds : ds * ramp_mean(ha, hb, ramp); /* (most stretches: fully) */
+    /* Each sum is added to in window order, as one pass would; when continuing, sample q0 has its
+     * own terms already and only its stretch to q0 + 1 is new. (A segment lies within one run of
+     * overlap, so none of its gaps is HUGE_VAL.) */
+    double sw = z->sw, ss = z->ss, under = z->under;
+    if (fresh && gap[q0] < cut) sw += cut - gap[q0], ss += (cut - gap[q0]) * s_w[q0];
+    int stretches = ramp > 0;
+    for (size_t q = q0; q < z->hi; q++) {
+        double ga = gap[q], gb = gap[q + 1];
+        if (gb < cut) sw += cut - gb, ss += (cut - gb) * s_w[q + 1];
+        if (!stretches || (ga >= cut && gb >= cut)) continue;
+        double ha = cut - ga, hb = cut - gb, ds = s_w[q + 1] - s_w[q];
+        under += ha >= ramp && hb >= ramp ? ds : ds * ramp_mean(ha, hb, ramp); /* (most stretches: fully) */
     }
+    z->sw = sw, z->ss = ss, z->under = under;
     z->cut_hi = z->hi;
 }
 
