@@ -264,9 +264,16 @@ static void history_header(const rw_mission *m, char *buf, size_t n)
         }
 }
 
+/* Frozen rails keep their profile to the bit, so their measurement is taken once and reused by every
+ * step's history row (a rail measure is a CGAL area; ten of them were 0.024 s of each step). */
+typedef struct {
+    int valid[RW_CKPT_MAX_RAILS];
+    wear_rail_params p[RW_CKPT_MAX_RAILS];
+} frozen_rail_measures;
+
 static int history_row(const rw_mission *m, const profiles_t *pr, int step, double dist, double step_km,
                        const char *by, const wear_wheel_params w[DYN_VEH_NWS][2], const double depth[DYN_VEH_NWS][2],
-                       char *buf, size_t n)
+                       frozen_rail_measures *frozen, char *buf, size_t n)
 {
     size_t len = (size_t)snprintf(buf, n, "%d,%.6f,%.6f,%s", step, dist, step_km, by);
     for (int k = 0; k < DYN_VEH_NWS; k++)
@@ -283,8 +290,13 @@ static int history_row(const rw_mission *m, const profiles_t *pr, int step, doub
                                     depth[k][s]);
     for (size_t i = 0; !m->is_route && i < pr->n_rails; i++) {
         wear_rail_params rp;
-        int rc = wear_measure_rail(pr->rail[i], m->rail0, NULL, &rp);
-        if (rc) return rc;
+        if (m->freeze_rails && frozen->valid[i]) {
+            rp = frozen->p[i];
+        } else {
+            int rc = wear_measure_rail(pr->rail[i], m->rail0, NULL, &rp);
+            if (rc) return rc;
+            if (m->freeze_rails) frozen->p[i] = rp, frozen->valid[i] = 1;
+        }
         if (!isfinite(rp.W1) || !isfinite(rp.W3) || !isfinite(rp.worn_area_mm2))
             return dyn_error_set(DYN_ENUMERIC, NULL, 0, "step %d: rail %zu has a non-finite measurement: not written",
                                  step, i);
@@ -694,11 +706,13 @@ int rw_campaign_run(const rw_mission *m, const rw_campaign_opts *o, rw_campaign_
     }
     wear_wheel_params wprev[DYN_VEH_NWS][2];
     double zero_depth[DYN_VEH_NWS][2] = {{0}};
+    frozen_rail_measures frozen;
+    memset(&frozen, 0, sizeof frozen);
     if (rc == 0) rc = measure_wheels(&cur, wprev);
     if (rc == 0 && ck.step == 0 && ck.n_rows == 0 && o->mpi_rank == 0) {
         /* step 0: the initial state */
         char row[65536];
-        rc = history_row(m, &cur, 0, 0.0, 0.0, "start", wprev, zero_depth, row, sizeof row);
+        rc = history_row(m, &cur, 0, 0.0, 0.0, "start", wprev, zero_depth, &frozen, row, sizeof row);
         if (rc == 0) rc = rw_checkpoint_add_row(&ck, row);
         if (rc == 0 && !o->history_only) rc = write_step_profiles(o->out_dir, 0, &cur, m);
         if (rc == 0 && !o->history_only) rc = write_contact_geometry(o->out_dir, 0, 0.0, &cur, m);
@@ -741,7 +755,7 @@ int rw_campaign_run(const rw_mission *m, const rw_campaign_opts *o, rw_campaign_
             }
         if (ck.limiting_param[0]) ck.interval_found = 1;
         char row[65536];
-        rc = history_row(m, &next, ck.step + 1, d1, step_km, by, wnow, depth, row, sizeof row);
+        rc = history_row(m, &next, ck.step + 1, d1, step_km, by, wnow, depth, &frozen, row, sizeof row);
         if (rc) {
             profiles_free(&next);
             break;
