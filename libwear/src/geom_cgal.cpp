@@ -8,6 +8,7 @@ extern "C" {
 
 #include <CGAL/Boolean_set_operations_2.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_2.h>
 #include <CGAL/Polygon_set_2.h>
 #include <CGAL/Polygon_with_holes_2.h>
@@ -27,10 +28,15 @@ using Point = Kernel::Point_2;
 using Polygon = CGAL::Polygon_2<Kernel>;
 using PolygonWH = CGAL::Polygon_with_holes_2<Kernel>;
 using PolygonSet = CGAL::Polygon_set_2<Kernel>;
+// A test that only asks a yes/no question of the input's doubles needs exact predicates, not exact
+// constructions: the answer is the same, without a lazy exact number per vertex.
+using PredicatesKernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 
 // Builds a counter-clockwise simple polygon; returns 0 or a DYN_E* code with the message set.
-int build(const char *what, const double *x, const double *y, size_t n, Polygon &poly, bool need_simple)
+template <class K>
+int build(const char *what, const double *x, const double *y, size_t n, CGAL::Polygon_2<K> &poly, bool need_simple)
 {
+    using Point = typename K::Point_2;
     if (!x || !y) return dyn_error_set(DYN_EINVAL, nullptr, 0, "geom: polygon %s: NULL coordinates", what);
     std::vector<Point> pts;
     pts.reserve(n);
@@ -47,7 +53,7 @@ int build(const char *what, const double *x, const double *y, size_t n, Polygon 
         return dyn_error_set(DYN_EINPUT, nullptr, 0,
                              "geom: polygon %s has %zu distinct vertices, at least 3 needed", what,
                              pts.size());
-    poly = Polygon(pts.begin(), pts.end());
+    poly = CGAL::Polygon_2<K>(pts.begin(), pts.end());
     if (need_simple && !poly.is_simple())
         return dyn_error_set(DYN_EINPUT, nullptr, 0,
                              "geom: polygon %s (%zu vertices) is not simple: its edges intersect", what,
@@ -251,7 +257,7 @@ extern "C" int wear_geom_polygon_is_simple(const double *x, const double *y, siz
 {
     if (!simple) return dyn_error_set(DYN_EINVAL, nullptr, 0, "geom: is_simple: NULL result");
     return guarded("is_simple", [&]() -> int {
-        Polygon p;
+        CGAL::Polygon_2<PredicatesKernel> p;
         int rc = build("P", x, y, n, p, false);
         if (rc) return rc;
         *simple = p.is_simple() ? 1 : 0;
