@@ -947,7 +947,18 @@ static void emit_zone(const zone_ctx *c, const zone_segment *zs, dyn_gap_zone *z
      * interpolation): every overlapping sample, its arc length times its normal approach */
     dyn_gap_zone *z = &zones[(*n_zones)++];
     z->strip_mm2 = strip;
-    spline_hints h = {c->iv_w[deep], SIZE_MAX};
+    /* The wheel spline's interval is looked up from a hint: that of the segment's last sample at or
+     * below sref (bisection), which is within a knot or two of sref's own. The deepest sample's
+     * can be millimetres away on a wide worn zone, and then the lookup fell back to a binary search
+     * of the whole profile. (Either way the lookup finds the same interval.) */
+    size_t qa = zs->lo, qb = zs->hi;
+    while (qb - qa > 1) {
+        size_t mid = qa + (qb - qa) / 2;
+        if (s_w[mid] <= sref) qa = mid;
+        else qb = mid;
+    }
+    if (s_w[qb] <= sref) qa = qb;
+    spline_hints h = {c->iv_w[qa], SIZE_MAX};
     fill_point(c->g, &c->fm, &c->m, c->side, sref, &h, &z->geo);
     /* normal approach; on a steep deepest sample the field held n / steep_cos: undo that, and give
      * the vertical overlap that the rail point's angle turns into n */
