@@ -240,14 +240,26 @@ static size_t find_interval(const dyn_profile *p, double t)
     return lo;
 }
 
-/* find_interval's answer, tried first at the guess and its two neighbours: the contact searches
- * evaluate at arc lengths close to the previous one (a Newton or Brent iteration, a table row), and
- * the binary search was more than half of each evaluation's time. */
+/* find_interval's answer, looked for first by walking from the guess toward t (a few intervals at
+ * most): the contact searches evaluate at arc lengths close to the previous one (a Newton or Brent
+ * iteration, a table row, a zone's reference point beside one of its samples), and the binary
+ * search was more than half of each evaluation's time. Measured profiles have knots every 0.1 mm
+ * or closer, so the answer can be a few intervals from the guess. */
+#define NEAR_WALK 8
 static size_t find_interval_near(const dyn_profile *p, double t, size_t guess)
 {
     size_t last = p->n - 2; /* the last interval, also find_interval's answer at t = length */
-    for (size_t i = guess > 0 ? guess - 1 : 0, k = 0; k < 3 && i <= last; i++, k++)
-        if (p->s[i] <= t && (i == last || t < p->s[i + 1])) return i;
+    size_t i = guess > last ? last : guess;
+    for (int k = 0; k < NEAR_WALK; k++) {
+        if (t < p->s[i]) {
+            if (i == 0) break;
+            i--;
+        } else if (i < last && !(t < p->s[i + 1])) {
+            i++;
+        } else {
+            return i; /* s[i] <= t and (i == last or t < s[i + 1]) */
+        }
+    }
     return find_interval(p, t);
 }
 
