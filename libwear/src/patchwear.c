@@ -33,9 +33,10 @@ int wear_patch_field(const wear_law *law, const wear_law_params *prm, const wear
     if (o.pressure == WEAR_PRESSURE_HERTZ) {
         shape = n <= SHAPE_STACK_N ? shape_stack : malloc(n * sizeof *shape);
         if (!shape) return dyn_error_set(DYN_ENOMEM, NULL, 0, "patch wear: out of memory");
-        double sum = 0;
+        double sum = 0, y_last = NAN, ty = 0; /* (a strip's elements share y: its term once) */
         for (size_t i = 0; i < n; i++) {
-            double u = 1.0 - el[i].x * el[i].x / (a * a) - el[i].y * el[i].y / (b * b);
+            if (!(el[i].y == y_last)) y_last = el[i].y, ty = el[i].y * el[i].y / (b * b);
+            double u = 1.0 - el[i].x * el[i].x / (a * a) - ty;
             shape[i] = u > 0 ? sqrt(u) : 0.0;
             sum += shape[i] * el[i].area;
         }
