@@ -867,8 +867,7 @@ typedef struct {
 
 static void segment_begin(zone_segment *z, size_t lo)
 {
-    *z = (zone_segment){.lo = lo, .hi = lo, .deep = lo, .cut_depth = NAN};
-    z->hi = SIZE_MAX; /* nothing summed yet */
+    *z = (zone_segment){.lo = lo, .hi = SIZE_MAX /* nothing summed yet */, .deep = lo, .cut_depth = NAN};
 }
 
 /* Depth: the deepest of the segment's local minima, each refined by the parabola through its sample
