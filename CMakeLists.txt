@@ -13,6 +13,20 @@ endif()
 option(RAILWEAR_WERROR "Treat warnings as errors (CI)" OFF)
 option(RAILWEAR_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 
+# Link-time optimisation: the compiler inlines across the libraries' files (the profile splines into
+# the contact geometry, the lookups into the right-hand side). The results are the same to the bit
+# and the campaign runs about 2 % faster (docs/performance.md); the build takes about a minute more.
+option(RAILWEAR_IPO "Link-time optimisation when the compiler supports it (not with the sanitizers)" ON)
+if(RAILWEAR_IPO AND NOT RAILWEAR_SANITIZE)
+  include(CheckIPOSupported)
+  check_ipo_supported(RESULT RW_IPO_OK OUTPUT RW_IPO_WHY LANGUAGES C CXX)
+  if(RW_IPO_OK)
+    set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
+  else()
+    message(STATUS "railwear: no link-time optimisation: ${RW_IPO_WHY}")
+  endif()
+endif()
+
 add_compile_definitions(_POSIX_C_SOURCE=200809L)
 set(RW_C_WARNINGS -Wall -Wextra -Wshadow -Wconversion -Wno-sign-conversion)
 if(RAILWEAR_WERROR)
