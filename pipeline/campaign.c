@@ -334,8 +334,10 @@ static int write_step_profiles(const char *dir, int step, const profiles_t *pr, 
 }
 
 /* Contact geometry and conicity of the leading wheelset, new and as worn at this step, on new rails
- * (the report's contact plots; rewritten after every step). */
-static int write_contact_geometry(const char *dir, int step, double km, const profiles_t *pr, const rw_mission *m)
+ * (the report's contact plots; rewritten after every step). The new set's rows are the same at every
+ * step: built at the first call and kept in *new_rows (the caller frees them). */
+static int write_contact_geometry(const char *dir, int step, double km, const profiles_t *pr, const rw_mission *m,
+                                  rw_geometry_rows **new_rows)
 {
     dyn_profile *rail = NULL;
     if (!m->rail0) return 0;
@@ -348,9 +350,31 @@ static int write_contact_geometry(const char *dir, int step, double km, const pr
     dyn_track_geom g = rw_vehicle_track_geom(&m->vehicle, m->gauge_mm);
     snprintf(gpath, sizeof gpath, "%s/contact_geometry.csv", dir);
     snprintf(cpath, sizeof cpath, "%s/conicity.csv", dir);
-    rc = rw_contact_geometry_write(gpath, cpath, sets, step > 0 ? 2 : 1, &g);
+    rw_geometry_rows *worn = NULL;
+    if (!*new_rows) rc = rw_geometry_rows_build(&sets[0], &g, gpath, cpath, new_rows);
+    if (rc == 0 && step > 0) rc = rw_geometry_rows_build(&sets[1], &g, gpath, cpath, &worn);
+    const rw_geometry_rows *rows[2] = {*new_rows, worn};
+    if (rc == 0) rc = rw_contact_geometry_write_rows(gpath, cpath, rows, step > 0 ? 2 : 1);
+    rw_geometry_rows_free(worn);
     dyn_profile_free(rail);
     return rc;
+}
+
+/* A step's profile files and its contact geometry, side by side when there are threads for it (the
+ * two are independent; each writes its files atomically). An error is carried to the calling thread. */
+static int write_step_outputs(const char *dir, int step, double km, const profiles_t *pr, const rw_mission *m,
+                              int threads, rw_geometry_rows **new_rows)
+{
+    int rc[2] = {0, 0};
+    char msg[2][1024];
+#pragma omp parallel for num_threads(2) schedule(static, 1) if (threads > 1)
+    for (int k = 0; k < 2; k++) {
+        rc[k] = k == 0 ? write_step_profiles(dir, step, pr, m) : write_contact_geometry(dir, step, km, pr, m, new_rows);
+        if (rc[k]) snprintf(msg[k], sizeof msg[k], "%s", dyn_error_message()); /* the message is per thread */
+    }
+    for (int k = 0; k < 2; k++)
+        if (rc[k]) return dyn_error_set(rc[k], NULL, 0, "%s", msg[k]);
+    return 0;
 }
 
 /* Why the step loop of rw_campaign_run ends (same conditions, same order). */
@@ -708,14 +732,14 @@ int rw_campaign_run(const rw_mission *m, const rw_campaign_opts *o, rw_campaign_
     double zero_depth[DYN_VEH_NWS][2] = {{0}};
     frozen_rail_measures frozen;
     memset(&frozen, 0, sizeof frozen);
+    rw_geometry_rows *new_geometry = NULL; /* the new wheelset's contact geometry, built once */
     if (rc == 0) rc = measure_wheels(&cur, wprev);
     if (rc == 0 && ck.step == 0 && ck.n_rows == 0 && o->mpi_rank == 0) {
         /* step 0: the initial state */
         char row[65536];
         rc = history_row(m, &cur, 0, 0.0, 0.0, "start", wprev, zero_depth, &frozen, row, sizeof row);
         if (rc == 0) rc = rw_checkpoint_add_row(&ck, row);
-        if (rc == 0 && !o->history_only) rc = write_step_profiles(o->out_dir, 0, &cur, m);
-        if (rc == 0 && !o->history_only) rc = write_contact_geometry(o->out_dir, 0, 0.0, &cur, m);
+        if (rc == 0 && !o->history_only) rc = write_step_outputs(o->out_dir, 0, 0.0, &cur, m, o->threads, &new_geometry);
         if (rc == 0) rc = write_history(hist_path, header, &ck);
     }
     rw_case_queue *queue = NULL;
@@ -768,8 +792,8 @@ int rw_campaign_run(const rw_mission *m, const rw_campaign_opts *o, rw_campaign_
         rc = rw_checkpoint_add_row(&ck, row);
         if (rc == 0 && o->mpi_rank == 0) {
             /* profiles, history, then the checkpoint that makes the step count as finished */
-            if (!o->history_only) rc = write_step_profiles(o->out_dir, ck.step, &cur, m);
-            if (rc == 0 && !o->history_only) rc = write_contact_geometry(o->out_dir, ck.step, ck.distance_km, &cur, m);
+            if (!o->history_only)
+                rc = write_step_outputs(o->out_dir, ck.step, ck.distance_km, &cur, m, o->threads, &new_geometry);
             if (rc == 0) rc = write_history(hist_path, header, &ck);
             for (int k = 0; rc == 0 && k < DYN_VEH_NWS; k++)
                 for (int s = 0; s < 2; s++) ck.wheel[k][s] = cur.wheel[k][s];
@@ -782,6 +806,7 @@ int rw_campaign_run(const rw_mission *m, const rw_campaign_opts *o, rw_campaign_
         progress_line(o, ck.step, ck.distance_km, total_km, t0, wprev);
     }
     rw_case_queue_free(queue);
+    rw_geometry_rows_free(new_geometry);
     if (o->progress && o->mpi_rank == 0) fputc('\n', stderr);
     double wall = now_s() - t0;
     if (rc == 0 && o->mpi_rank == 0) {

@@ -131,15 +131,15 @@ static int conicity_rows(FILE *f, const char *path, const char *label, const dyn
 }
 
 /* One set's rows of both files, in memory (its own streams, so that sets can be built in parallel). */
-typedef struct {
+struct rw_geometry_rows {
     char *g, *c;
     size_t gl, cl;
     int rc;
     char msg[1024];
-} set_rows;
+};
 
 static void build_set(const rw_geometry_set *set, const dyn_track_geom *track, const char *geometry_path,
-                      const char *conicity_path, set_rows *out)
+                      const char *conicity_path, rw_geometry_rows *out)
 {
     FILE *g = open_memstream(&out->g, &out->gl), *c = open_memstream(&out->c, &out->cl);
     dyn_contact_geom *geo = NULL;
@@ -157,14 +157,32 @@ static void build_set(const rw_geometry_set *set, const dyn_track_geom *track, c
     if (rc) snprintf(out->msg, sizeof out->msg, "%s", dyn_error_message()); /* the message is per thread */
 }
 
-int rw_contact_geometry_write(const char *geometry_path, const char *conicity_path, const rw_geometry_set *sets,
-                              size_t n, const dyn_track_geom *track)
+int rw_geometry_rows_build(const rw_geometry_set *set, const dyn_track_geom *track, const char *geometry_path,
+                           const char *conicity_path, rw_geometry_rows **out)
 {
-    set_rows *rows = calloc(n ? n : 1, sizeof *rows);
-    if (!rows) return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
-    /* a campaign writes the new and the worn wheelset after every step: on the threads it was given */
-#pragma omp parallel for schedule(dynamic, 1) if (n > 1)
-    for (size_t k = 0; k < n; k++) build_set(&sets[k], track, geometry_path, conicity_path, &rows[k]);
+    *out = calloc(1, sizeof **out);
+    if (!*out) return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
+    build_set(set, track, geometry_path, conicity_path, *out);
+    int rc = (*out)->rc;
+    if (rc) {
+        rw_geometry_rows_free(*out);
+        *out = NULL;
+    }
+    return rc;
+}
+
+void rw_geometry_rows_free(rw_geometry_rows *r)
+{
+    if (!r) return;
+    free(r->g), free(r->c);
+    free(r);
+}
+
+int rw_contact_geometry_write_rows(const char *geometry_path, const char *conicity_path,
+                                   const rw_geometry_rows *const *rows, size_t n)
+{
+    for (size_t k = 0; k < n; k++)
+        if (rows[k]->rc) return dyn_error_set(rows[k]->rc, NULL, 0, "%s", rows[k]->msg);
     char *gb = NULL, *cb = NULL;
     size_t gl = 0, cl = 0;
     FILE *g = open_memstream(&gb, &gl), *c = open_memstream(&cb, &cl);
@@ -174,17 +192,31 @@ int rw_contact_geometry_write(const char *geometry_path, const char *conicity_pa
                    "rolling_radius_mm\n");
         fprintf(c, "# equivalent conicity, EN 15302 integration method, rigid wheelset free to roll\n"
                    "set,amplitude_mm,tan_gamma_e,y0_mm,wavelength_m\n");
+        for (size_t k = 0; k < n; k++) fwrite(rows[k]->g, 1, rows[k]->gl, g), fwrite(rows[k]->c, 1, rows[k]->cl, c);
     }
-    for (size_t k = 0; k < n; k++) {
-        if (rc == 0 && rows[k].rc) rc = dyn_error_set(rows[k].rc, NULL, 0, "%s", rows[k].msg);
-        if (rc == 0) fwrite(rows[k].g, 1, rows[k].gl, g), fwrite(rows[k].c, 1, rows[k].cl, c);
-        free(rows[k].g), free(rows[k].c);
-    }
-    free(rows);
     if (g) fclose(g);
     if (c) fclose(c);
     if (rc == 0) rc = rw_atomic_write(geometry_path, gb, gl);
     if (rc == 0) rc = rw_atomic_write(conicity_path, cb, cl);
     free(gb), free(cb);
+    return rc;
+}
+
+int rw_contact_geometry_write(const char *geometry_path, const char *conicity_path, const rw_geometry_set *sets,
+                              size_t n, const dyn_track_geom *track)
+{
+    rw_geometry_rows *rows = calloc(n ? n : 1, sizeof *rows);
+    const rw_geometry_rows **ptr = calloc(n ? n : 1, sizeof *ptr);
+    if (!rows || !ptr) {
+        free(rows), free(ptr);
+        return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
+    }
+    /* several sets are built on the threads given */
+#pragma omp parallel for schedule(dynamic, 1) if (n > 1)
+    for (size_t k = 0; k < n; k++) build_set(&sets[k], track, geometry_path, conicity_path, &rows[k]);
+    for (size_t k = 0; k < n; k++) ptr[k] = &rows[k];
+    int rc = rw_contact_geometry_write_rows(geometry_path, conicity_path, ptr, n);
+    for (size_t k = 0; k < n; k++) free(rows[k].g), free(rows[k].c);
+    free(rows), free(ptr);
     return rc;
 }

@@ -43,4 +43,14 @@ int rw_dr_sample(const dyn_contact_table *t, double y_max_mm, double sample_mm, 
 int rw_contact_geometry_write(const char *geometry_path, const char *conicity_path, const rw_geometry_set *sets,
                               size_t n, const dyn_track_geom *track);
 
+/* The same in two parts, for a caller that keeps a set's rows: a campaign builds its "new" set once
+ * and only the worn one after each step. The paths name the files in error messages. */
+typedef struct rw_geometry_rows rw_geometry_rows;
+int rw_geometry_rows_build(const rw_geometry_set *set, const dyn_track_geom *track, const char *geometry_path,
+                           const char *conicity_path, rw_geometry_rows **out);
+void rw_geometry_rows_free(rw_geometry_rows *r);
+/* Writes the two files (atomically) from rows in the given order. */
+int rw_contact_geometry_write_rows(const char *geometry_path, const char *conicity_path,
+                                   const rw_geometry_rows *const *rows, size_t n);
+
 #endif
