@@ -360,21 +360,46 @@ static int write_contact_geometry(const char *dir, int step, double km, const pr
     return rc;
 }
 
-/* A step's profile files and its contact geometry, side by side when there are threads for it (the
- * two are independent; each writes its files atomically). An error is carried to the calling thread. */
-static int write_step_outputs(const char *dir, int step, double km, const profiles_t *pr, const rw_mission *m,
-                              int threads, rw_geometry_rows **new_rows)
+/* Runs jobs 0..n-1 of a step's serial part side by side when there are threads for it (job k is
+ * job(k, ctx); the jobs must be independent). The first failing job in index order is reported, its
+ * message carried to the calling thread. */
+typedef int (*step_job)(int k, void *ctx);
+static int side_by_side(int threads, int n, step_job job, void *ctx)
 {
-    int rc[2] = {0, 0};
-    char msg[2][1024];
-#pragma omp parallel for num_threads(2) schedule(static, 1) if (threads > 1)
-    for (int k = 0; k < 2; k++) {
-        rc[k] = k == 0 ? write_step_profiles(dir, step, pr, m) : write_contact_geometry(dir, step, km, pr, m, new_rows);
+    int rc[4] = {0};
+    char msg[4][1024];
+    if (n > 4) return dyn_error_set(DYN_EINVAL, NULL, 0, "side_by_side: %d jobs", n);
+#pragma omp parallel for num_threads(2) schedule(dynamic, 1) if (threads > 1)
+    for (int k = 0; k < n; k++) {
+        rc[k] = job(k, ctx);
         if (rc[k]) snprintf(msg[k], sizeof msg[k], "%s", dyn_error_message()); /* the message is per thread */
     }
-    for (int k = 0; k < 2; k++)
+    for (int k = 0; k < n; k++)
         if (rc[k]) return dyn_error_set(rc[k], NULL, 0, "%s", msg[k]);
     return 0;
+}
+
+/* What a finished step writes before its history and checkpoint: the contact geometry (the longest
+ * job, first), the profile files, and the checkpoint's text, which is written last. */
+typedef struct {
+    const char *dir, *ckpt_path;
+    int step, files;
+    double km;
+    const profiles_t *pr;
+    const rw_mission *m;
+    rw_geometry_rows **new_rows;
+    const rw_checkpoint *ck;
+    char *ck_text;
+    size_t ck_len;
+} step_outputs;
+
+static int step_outputs_job(int k, void *ctx)
+{
+    step_outputs *j = ctx;
+    if (k == 2) return rw_checkpoint_format(j->ckpt_path, j->ck, &j->ck_text, &j->ck_len);
+    if (!j->files) return 0;
+    return k == 0 ? write_contact_geometry(j->dir, j->step, j->km, j->pr, j->m, j->new_rows)
+                  : write_step_profiles(j->dir, j->step, j->pr, j->m);
 }
 
 /* Why the step loop of rw_campaign_run ends (same conditions, same order). */
@@ -582,6 +607,51 @@ static int write_case_costs(const char *path, const rw_mission *m, const case_re
 }
 
 /* One wear step: returns 0 and fills the new profiles, the step length and what limited it. */
+/* A step's profile updates (job 0: wheels, then rails; a frozen profile is copied) and its wear-rate
+ * and case-cost files (job 1, from the profiles the step started from). */
+typedef struct {
+    const rw_mission *m;
+    const profiles_t *pr;
+    wear_dist *const (*wd)[2];
+    wear_dist *const *rd;
+    double step_km;
+    profiles_t *next;
+    double (*depth)[2];
+    const char *rates_path, *costs_path;
+    const case_result *res;
+} step_update;
+
+static int step_update_job(int k, void *ctx)
+{
+    const step_update *j = ctx;
+    const rw_mission *m = j->m;
+    const profiles_t *pr = j->pr;
+    int rc = 0;
+    if (k == 1) {
+        if (j->rates_path) rc = write_wear_rates(j->rates_path, m, pr, j->res);
+        if (rc == 0 && j->costs_path) rc = write_case_costs(j->costs_path, m, j->res);
+        return rc;
+    }
+    wear_update_opts uo = WEAR_UPDATE_OPTS_INIT;
+    for (int w = 0; rc == 0 && w < DYN_VEH_NWS; w++)
+        for (int s = 0; rc == 0 && s < 2; s++) {
+            j->depth[w][s] = m->freeze_wheels ? 0.0 : wear_dist_peak(j->wd[w][s], NULL) * j->step_km;
+            if (m->freeze_wheels) rc = dyn_profile_copy(&j->next->wheel[w][s], pr->wheel[w][s]);
+            else rc = wear_profile_update(&j->next->wheel[w][s], pr->wheel[w][s], j->wd[w][s], j->step_km, &uo, NULL);
+            if (rc) {
+                char msg[900];
+                snprintf(msg, sizeof msg, "%s", dyn_error_message());
+                rc = dyn_error_set(rc, NULL, 0, "updating wheel ws%d %s: %s", w + 1, side_name[s], msg);
+            }
+        }
+    j->next->n_rails = pr->n_rails;
+    for (size_t i = 0; rc == 0 && i < pr->n_rails; i++) {
+        if (m->freeze_rails) rc = dyn_profile_copy(&j->next->rail[i], pr->rail[i]);
+        else rc = wear_profile_update(&j->next->rail[i], pr->rail[i], j->rd[i], j->step_km, &uo, NULL);
+    }
+    return rc;
+}
+
 static int wear_step(const rw_mission *m, const rw_campaign_opts *o, rw_case_queue *queue, int step,
                      const profiles_t *pr, const wear_law *law, double remaining_km, profiles_t *next,
                      double *step_km, const char **by, double depth[DYN_VEH_NWS][2], const char *rates_path,
@@ -629,26 +699,9 @@ static int wear_step(const rw_mission *m, const rw_campaign_opts *o, rw_case_que
         *step_km = fmin(o->fixed_step_km, remaining_km);
         *by = *step_km < o->fixed_step_km ? "remaining" : "fixed";
     }
-    /* updates */
-    wear_update_opts uo = WEAR_UPDATE_OPTS_INIT;
-    for (int k = 0; rc == 0 && k < DYN_VEH_NWS; k++)
-        for (int s = 0; rc == 0 && s < 2; s++) {
-            depth[k][s] = m->freeze_wheels ? 0.0 : wear_dist_peak(wd[k][s], NULL) * *step_km;
-            if (m->freeze_wheels) rc = dyn_profile_copy(&next->wheel[k][s], pr->wheel[k][s]);
-            else rc = wear_profile_update(&next->wheel[k][s], pr->wheel[k][s], wd[k][s], *step_km, &uo, NULL);
-            if (rc) {
-                char msg[900];
-                snprintf(msg, sizeof msg, "%s", dyn_error_message());
-                rc = dyn_error_set(rc, NULL, 0, "updating wheel ws%d %s: %s", k + 1, side_name[s], msg);
-            }
-        }
-    next->n_rails = pr->n_rails;
-    for (size_t i = 0; rc == 0 && i < pr->n_rails; i++) {
-        if (m->freeze_rails) rc = dyn_profile_copy(&next->rail[i], pr->rail[i]);
-        else rc = wear_profile_update(&next->rail[i], pr->rail[i], rd[i], *step_km, &uo, NULL);
-    }
-    if (rc == 0 && rates_path) rc = write_wear_rates(rates_path, m, pr, res);
-    if (rc == 0 && costs_path) rc = write_case_costs(costs_path, m, res);
+    /* the profile updates, and beside them the step's wear-rate and case-cost files */
+    step_update j = {m, pr, wd, rd, *step_km, next, depth, rates_path, costs_path, res};
+    if (rc == 0) rc = side_by_side(o->threads, 2, step_update_job, &j);
     for (int k = 0; k < DYN_VEH_NWS; k++)
         for (int s = 0; s < 2; s++) wear_dist_free(wd[k][s]);
     for (size_t i = 0; i < pr->n_rails; i++) wear_dist_free(rd[i]);
@@ -739,7 +792,10 @@ int rw_campaign_run(const rw_mission *m, const rw_campaign_opts *o, rw_campaign_
         char row[65536];
         rc = history_row(m, &cur, 0, 0.0, 0.0, "start", wprev, zero_depth, &frozen, row, sizeof row);
         if (rc == 0) rc = rw_checkpoint_add_row(&ck, row);
-        if (rc == 0 && !o->history_only) rc = write_step_outputs(o->out_dir, 0, 0.0, &cur, m, o->threads, &new_geometry);
+        if (rc == 0 && !o->history_only) {
+            step_outputs j = {o->out_dir, ckpt_path, 0, 1, 0.0, &cur, m, &new_geometry, &ck, NULL, 0};
+            rc = side_by_side(o->threads, 2, step_outputs_job, &j);
+        }
         if (rc == 0) rc = write_history(hist_path, header, &ck);
     }
     rw_case_queue *queue = NULL;
@@ -792,14 +848,16 @@ int rw_campaign_run(const rw_mission *m, const rw_campaign_opts *o, rw_campaign_
         rc = rw_checkpoint_add_row(&ck, row);
         if (rc == 0 && o->mpi_rank == 0) {
             /* profiles, history, then the checkpoint that makes the step count as finished */
-            if (!o->history_only)
-                rc = write_step_outputs(o->out_dir, ck.step, ck.distance_km, &cur, m, o->threads, &new_geometry);
-            if (rc == 0) rc = write_history(hist_path, header, &ck);
-            for (int k = 0; rc == 0 && k < DYN_VEH_NWS; k++)
+            for (int k = 0; k < DYN_VEH_NWS; k++)
                 for (int s = 0; s < 2; s++) ck.wheel[k][s] = cur.wheel[k][s];
             ck.n_rails = cur.n_rails;
             for (size_t i = 0; i < cur.n_rails; i++) ck.rail[i] = cur.rail[i];
-            if (rc == 0) rc = rw_checkpoint_write(ckpt_path, &ck);
+            step_outputs j = {o->out_dir, ckpt_path, ck.step, !o->history_only, ck.distance_km, &cur, m, &new_geometry,
+                              &ck, NULL, 0};
+            rc = side_by_side(o->threads, 3, step_outputs_job, &j);
+            if (rc == 0) rc = write_history(hist_path, header, &ck);
+            if (rc == 0) rc = rw_atomic_write(ckpt_path, j.ck_text, j.ck_len);
+            free(j.ck_text);
             memset(ck.wheel, 0, sizeof ck.wheel); /* cur owns them */
             ck.n_rails = 0;
         }

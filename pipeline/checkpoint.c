@@ -107,8 +107,9 @@ static int check_finite(const char *path, const rw_checkpoint *c)
     return 0;
 }
 
-int rw_checkpoint_write(const char *path, const rw_checkpoint *c)
+int rw_checkpoint_format(const char *path, const rw_checkpoint *c, char **text, size_t *len)
 {
+    *text = NULL, *len = 0;
     int frc = check_finite(path, c);
     if (frc) return frc;
     buf_t b = {0};
@@ -132,8 +133,21 @@ int rw_checkpoint_write(const char *path, const rw_checkpoint *c)
     }
     uLong crc = crc32(crc32(0L, Z_NULL, 0), (const Bytef *)b.s, (uInt)b.n);
     put(&b, "crc32 %08lx\n", crc);
-    int rc = b.err ? dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory") : rw_atomic_write(path, b.s, b.n);
-    free(b.s);
+    if (b.err) {
+        free(b.s);
+        return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
+    }
+    *text = b.s, *len = b.n;
+    return 0;
+}
+
+int rw_checkpoint_write(const char *path, const rw_checkpoint *c)
+{
+    char *text;
+    size_t len;
+    int rc = rw_checkpoint_format(path, c, &text, &len);
+    if (rc == 0) rc = rw_atomic_write(path, text, len);
+    free(text);
     return rc;
 }
 

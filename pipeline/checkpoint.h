@@ -36,6 +36,9 @@ typedef struct {
 /* Frees profiles and rows (the struct itself may be on the stack). */
 void rw_checkpoint_clear(rw_checkpoint *c);
 int rw_checkpoint_write(const char *path, const rw_checkpoint *c);
+/* The same in two parts: the checkpoint's text with its checksum line (malloc'ed; nothing written),
+ * for a caller that formats it beside other work and writes it later with rw_atomic_write. */
+int rw_checkpoint_format(const char *path, const rw_checkpoint *c, char **text, size_t *len);
 /* Reads and verifies; *c is cleared first. */
 int rw_checkpoint_read(const char *path, rw_checkpoint *c);
 /* Appends a history row (copied). */
