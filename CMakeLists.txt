@@ -27,6 +27,23 @@ if(RAILWEAR_IPO AND NOT RAILWEAR_SANITIZE)
   endif()
 endif()
 
+# Profile-guided optimisation, driven by tools/build-pgo.sh: phase "generate" builds a program that
+# counts its branches and calls into RAILWEAR_PGO_DIR while it runs a training job; phase "use"
+# builds again with those counts (hot paths laid out and inlined for them). Neither flag changes the
+# floating-point operations (no -ffast-math, no FMA in x86-64's baseline), so the results are the
+# same to the bit; the campaign runs about 7 % faster (docs/performance.md).
+set(RAILWEAR_PGO "" CACHE STRING "Profile-guided optimisation phase: empty (off), generate or use")
+set(RAILWEAR_PGO_DIR "${CMAKE_BINARY_DIR}/pgo-data" CACHE PATH "Directory of the profile counts")
+if(RAILWEAR_PGO STREQUAL "generate")
+  add_compile_options(-fprofile-generate -fprofile-update=atomic "-fprofile-dir=${RAILWEAR_PGO_DIR}")
+  add_link_options(-fprofile-generate)
+elseif(RAILWEAR_PGO STREQUAL "use")
+  # counts missing for code the training did not run (tests, benches) are no error
+  add_compile_options(-fprofile-use -fprofile-correction -Wno-missing-profile "-fprofile-dir=${RAILWEAR_PGO_DIR}")
+elseif(NOT RAILWEAR_PGO STREQUAL "")
+  message(FATAL_ERROR "RAILWEAR_PGO must be empty, generate or use, not '${RAILWEAR_PGO}'")
+endif()
+
 add_compile_definitions(_POSIX_C_SOURCE=200809L)
 set(RW_C_WARNINGS -Wall -Wextra -Wshadow -Wconversion -Wno-sign-conversion)
 if(RAILWEAR_WERROR)

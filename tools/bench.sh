@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# Runs every benchmark (bench/bench_*.c) of an optimised build; figures go in docs/performance.md.
+# Runs every benchmark (bench/bench_*.c) of the optimised build (tools/build-pgo.sh: Release, link-time
+# and profile-guided optimisation, as the demo command builds it); figures go in docs/performance.md.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-build=${RAILWEAR_BUILD_DIR:-$root/build}
-RAILWEAR_BUILD_DIR=$build bash "$root/tools/build.sh" -DCMAKE_BUILD_TYPE=Release
+build=${RAILWEAR_BUILD_DIR:-$root/build-pgo}
+bash "$root/tools/build-pgo.sh" "$build" >/dev/null
 for b in "$build"/bench/bench_*; do
   echo "== $(basename "$b")"
   "$b"
