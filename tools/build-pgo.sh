@@ -5,7 +5,8 @@
 # minute on the shipped inputs (a 600 km mountain-line campaign, the mountain line's R 400 m class on
 # a measured worn wheel, the coach on irregular track, the metro in its R 100 m curve), then the
 # final build with the counts. The results are the same to the bit as a plain Release build
-# (docs/performance.md); the benchmarks (tools/bench.sh) use this build.
+# (docs/performance.md); the demo command and the benchmarks (tools/bench.sh) use this build. When
+# nothing it depends on changed since its last full build, it only brings the build up to date.
 #
 #   bash tools/build-pgo.sh [BUILD_DIR]        (default: build-pgo)
 set -euo pipefail
@@ -16,7 +17,15 @@ bash "$root/tools/setup-deps.sh"
 mkdir -p "$build"
 build=$(cd "$build" && pwd)
 data=$build/pgo-data
-rm -rf "$data"
+# up to date: the sources, the training's inputs and this script are those of the last full build
+stamp=$( (cd "$root" && find CMakeLists.txt libdyn libwear pipeline missions profiles tools/build-pgo.sh -type f \
+  -print0 | sort -z | xargs -0 md5sum) | md5sum | cut -d' ' -f1)
+if [ -x "$build/railwear" ] && [ "$(cat "$build/pgo-stamp" 2>/dev/null)" = "$stamp" ]; then
+  cmake --build "$build" -j"$jobs" >/dev/null
+  echo "build-pgo: $build/railwear (up to date)"
+  exit 0
+fi
+rm -rf "$data" "$build/pgo-stamp"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DRAILWEAR_PGO=generate -DRAILWEAR_PGO_DIR="$data" >/dev/null
 cmake --build "$build" -j"$jobs" --target railwear >/dev/null
 
@@ -41,4 +50,5 @@ train_run "$rw" sim "$root/missions/cases/metro-r100.yaml" --out "$train/metro"
 
 cmake -S "$root" -B "$build" -DRAILWEAR_PGO=use >/dev/null
 cmake --build "$build" -j"$jobs" >/dev/null
+echo "$stamp" >"$build/pgo-stamp"
 echo "build-pgo: $build/railwear (profile-guided; training counts in $data)"
