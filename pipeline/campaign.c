@@ -606,7 +606,6 @@ static int write_case_costs(const char *path, const rw_mission *m, const case_re
     return rc;
 }
 
-/* One wear step: returns 0 and fills the new profiles, the step length and what limited it. */
 /* A step's profile updates (job 0: wheels, then rails; a frozen profile is copied) and its wear-rate
  * and case-cost files (job 1, from the profiles the step started from). */
 typedef struct {
@@ -652,6 +651,7 @@ static int step_update_job(int k, void *ctx)
     return rc;
 }
 
+/* One wear step: returns 0 and fills the new profiles, the step length and what limited it. */
 static int wear_step(const rw_mission *m, const rw_campaign_opts *o, rw_case_queue *queue, int step,
                      const profiles_t *pr, const wear_law *law, double remaining_km, profiles_t *next,
                      double *step_km, const char **by, double depth[DYN_VEH_NWS][2], const char *rates_path,
