@@ -31,7 +31,7 @@ endif()
 # counts its branches and calls into RAILWEAR_PGO_DIR while it runs a training job; phase "use"
 # builds again with those counts (hot paths laid out and inlined for them). Neither flag changes the
 # floating-point operations (no -ffast-math, no FMA in x86-64's baseline), so the results are the
-# same to the bit; the campaign runs about 7 % faster (docs/performance.md).
+# same to the bit; the campaign runs 7–8 % faster (docs/performance.md).
 set(RAILWEAR_PGO "" CACHE STRING "Profile-guided optimisation phase: empty (off), generate or use")
 set(RAILWEAR_PGO_DIR "${CMAKE_BINARY_DIR}/pgo-data" CACHE PATH "Directory of the profile counts")
 if(RAILWEAR_PGO STREQUAL "generate")

@@ -130,18 +130,18 @@ static int conicity_rows(FILE *f, const char *path, const char *label, const dyn
     return rc;
 }
 
-/* One set's rows of both files, in memory (its own streams, so that sets can be built in parallel). */
+/* One set's rows of both files, in memory: a campaign keeps the new wheelset's from step to step. */
 struct rw_geometry_rows {
     char *g, *c;
     size_t gl, cl;
-    int rc;
-    char msg[1024];
 };
 
-static void build_set(const rw_geometry_set *set, const dyn_track_geom *track, const char *geometry_path,
-                      const char *conicity_path, rw_geometry_rows *out)
+int rw_geometry_rows_build(const rw_geometry_set *set, const dyn_track_geom *track, const char *geometry_path,
+                           const char *conicity_path, rw_geometry_rows **out)
 {
-    FILE *g = open_memstream(&out->g, &out->gl), *c = open_memstream(&out->c, &out->cl);
+    rw_geometry_rows *r = *out = calloc(1, sizeof *r);
+    if (!r) return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
+    FILE *g = open_memstream(&r->g, &r->gl), *c = open_memstream(&r->c, &r->cl);
     dyn_contact_geom *geo = NULL;
     dyn_contact_table *t = NULL;
     int rc = (!g || !c) ? dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory") : 0;
@@ -153,19 +153,8 @@ static void build_set(const rw_geometry_set *set, const dyn_track_geom *track, c
     dyn_contact_geom_free(geo);
     if (g) fclose(g);
     if (c) fclose(c);
-    out->rc = rc;
-    if (rc) snprintf(out->msg, sizeof out->msg, "%s", dyn_error_message()); /* the message is per thread */
-}
-
-int rw_geometry_rows_build(const rw_geometry_set *set, const dyn_track_geom *track, const char *geometry_path,
-                           const char *conicity_path, rw_geometry_rows **out)
-{
-    *out = calloc(1, sizeof **out);
-    if (!*out) return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
-    build_set(set, track, geometry_path, conicity_path, *out);
-    int rc = (*out)->rc;
     if (rc) {
-        rw_geometry_rows_free(*out);
+        rw_geometry_rows_free(r);
         *out = NULL;
     }
     return rc;
@@ -181,8 +170,6 @@ void rw_geometry_rows_free(rw_geometry_rows *r)
 int rw_contact_geometry_write_rows(const char *geometry_path, const char *conicity_path,
                                    const rw_geometry_rows *const *rows, size_t n)
 {
-    for (size_t k = 0; k < n; k++)
-        if (rows[k]->rc) return dyn_error_set(rows[k]->rc, NULL, 0, "%s", rows[k]->msg);
     char *gb = NULL, *cb = NULL;
     size_t gl = 0, cl = 0;
     FILE *g = open_memstream(&gb, &gl), *c = open_memstream(&cb, &cl);
@@ -205,18 +192,14 @@ int rw_contact_geometry_write_rows(const char *geometry_path, const char *conici
 int rw_contact_geometry_write(const char *geometry_path, const char *conicity_path, const rw_geometry_set *sets,
                               size_t n, const dyn_track_geom *track)
 {
-    rw_geometry_rows *rows = calloc(n ? n : 1, sizeof *rows);
-    const rw_geometry_rows **ptr = calloc(n ? n : 1, sizeof *ptr);
-    if (!rows || !ptr) {
-        free(rows), free(ptr);
-        return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
-    }
-    /* several sets are built on the threads given */
-#pragma omp parallel for schedule(dynamic, 1) if (n > 1)
-    for (size_t k = 0; k < n; k++) build_set(&sets[k], track, geometry_path, conicity_path, &rows[k]);
-    for (size_t k = 0; k < n; k++) ptr[k] = &rows[k];
-    int rc = rw_contact_geometry_write_rows(geometry_path, conicity_path, ptr, n);
-    for (size_t k = 0; k < n; k++) free(rows[k].g), free(rows[k].c);
-    free(rows), free(ptr);
+    rw_geometry_rows **rows = calloc(n ? n : 1, sizeof *rows);
+    if (!rows) return dyn_error_set(DYN_ENOMEM, NULL, 0, "out of memory");
+    int rc = 0;
+    for (size_t k = 0; rc == 0 && k < n; k++)
+        rc = rw_geometry_rows_build(&sets[k], track, geometry_path, conicity_path, &rows[k]);
+    if (rc == 0)
+        rc = rw_contact_geometry_write_rows(geometry_path, conicity_path, (const rw_geometry_rows *const *)rows, n);
+    for (size_t k = 0; k < n; k++) rw_geometry_rows_free(rows[k]);
+    free(rows);
     return rc;
 }
